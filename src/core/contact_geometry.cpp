@@ -15,14 +15,21 @@ constexpr double kCoarseStep = 0.5e-3;  // wheel profile sampling of the locus, 
 // Table cells whose corner contact points spread by more than kSteepSpread (the contact point
 // sweeps fast, e.g. across the flange root) are refined by a local search; corner points more
 // than kJumpThreshold apart belong to separate branches (a contact jump inside the cell).
-constexpr double kSteepSpread = 0.3e-3;    // m
-constexpr double kJumpThreshold = 3e-3;    // m
-constexpr double kBranchMargin = 1e-3;     // search margin around a branch, m
-constexpr double kBranchStep = 0.1e-3;     // scan step of the local search, m
-constexpr double kJumpMargin = 0.3e-3;     // search margin around a branch of a jump cell, m
+constexpr double kSteepSpread = 0.3e-3;  // m
+constexpr double kJumpThreshold = 3e-3;  // m
+constexpr double kBranchMargin = 1e-3;   // search margin around a branch, m
+constexpr double kBranchStep = 0.1e-3;   // scan step of the local search, m
+constexpr double kJumpMargin = 0.3e-3;   // search margin around a branch of a jump cell, m
+constexpr double kWidening = 1.5e-3;     // widening of a jump branch's bracket, m
+constexpr int kMaxWidenings = 2;
 constexpr double kBranchTolerance = 1e-7;  // refinement tolerance, m
 constexpr double kFlangeSlope = 0.5;       // wheel slope beyond which yaw is corrected
 constexpr double kParabolaStep = 20e-6;    // m
+// Bound of the coarse locus sampling (a wheel profile is well under 0.5 m wide): a stack buffer
+// keeps the online search free of allocation, since the table falls back to it during steps.
+constexpr int kMaxCoarseSamples = 1024;
+// How far below the parabola through three coarse samples a refined minimum may lie (m).
+constexpr double kParabolaMargin = 5e-6;
 
 WheelsetPose mirrored(WheelsetPose pose) {
   pose.lateral_m = -pose.lateral_m;
@@ -49,11 +56,22 @@ ContactGeometry noContact() {
   return none;
 }
 
+ContactBranches noContactBranches() {
+  ContactBranches none;
+  none.branch[0] = noContact();
+  none.branch[1] = noContact();
+  return none;
+}
+
 void mirror(ContactGeometry& g) {
   for (Eigen::Vector3d* v : {&g.wheel_point_m, &g.rail_point_m, &g.from_wheelset_centre_m,
                              &g.from_rail_twist_centre_m, &g.normal}) {
     v->y() = -v->y();
   }
+}
+
+void mirror(ContactBranches& b) {
+  for (int k = 0; k < b.count; ++k) mirror(b.branch[k]);
 }
 
 }  // namespace
@@ -85,8 +103,11 @@ struct WheelRailGeometry::Table {
   double lateral_min, lateral_step, roll_min, roll_step;
   int lateral_count, roll_count;
   std::vector<double> contact_u;  // wheel profile coordinate of the contact, row-major in roll
+  std::vector<double> second_u;   // of the second branch, NaN where there is none
 
-  double at(int i, int j) const { return contact_u[static_cast<size_t>(j) * lateral_count + i]; }
+  size_t node(int i, int j) const { return static_cast<size_t>(j) * lateral_count + i; }
+  double at(int i, int j) const { return contact_u[node(i, j)]; }
+  double secondAt(int i, int j) const { return second_u[node(i, j)]; }
 };
 
 WheelRailGeometry::WheelRailGeometry(Profile wheel, Profile rail,
@@ -182,9 +203,14 @@ double WheelRailGeometry::railHeightAt(double y_abs, const Axle& axle, const Rai
 
 ContactGeometry WheelRailGeometry::solve(WheelSide side, const WheelsetPose& wheelset,
                                          const RailPose& rail) const {
-  if (!finite(wheelset, rail)) return noContact();
-  if (side == WheelSide::kLeft) return solveLeft(wheelset, rail);
-  ContactGeometry result = solveLeft(mirrored(wheelset), mirrored(rail));
+  return solveBranches(side, wheelset, rail).branch[0];
+}
+
+ContactBranches WheelRailGeometry::solveBranches(WheelSide side, const WheelsetPose& wheelset,
+                                                 const RailPose& rail) const {
+  if (!finite(wheelset, rail)) return noContactBranches();
+  if (side == WheelSide::kLeft) return solveLeftBranches(wheelset, rail);
+  ContactBranches result = solveLeftBranches(mirrored(wheelset), mirrored(rail));
   mirror(result);
   return result;
 }
@@ -292,27 +318,66 @@ ContactGeometry WheelRailGeometry::evaluateLeft(double u, const Axle& axle,
   return result;
 }
 
-ContactGeometry WheelRailGeometry::solveLeft(const WheelsetPose& wheelset,
-                                             const RailPose& rail) const {
+ContactBranches WheelRailGeometry::solveLeftBranches(const WheelsetPose& wheelset,
+                                                     const RailPose& rail) const {
   const Axle axle(wheelset, settings_.nominal_wheel_radius_m, rail);
   // Coarse sampling of the locus (Eq. 21), then golden-section refinement around the best
   // sample: the interpolation between profile points of step 4.
   const double span = wheel_search_to_m_ - wheel_search_from_m_;
-  const int samples = std::max(2, static_cast<int>(std::ceil(span / kCoarseStep)));
+  const int samples =
+      std::min(kMaxCoarseSamples - 1, std::max(2, static_cast<int>(std::ceil(span / kCoarseStep))));
   const double step = span / samples;
+  std::array<double, kMaxCoarseSamples> gaps;
   int best = -1;
   double best_gap = kInfinity;
   for (int i = 0; i <= samples; ++i) {
     const double g = gapAt(wheel_search_from_m_ + i * step, axle, rail);
+    gaps[i] = g;
     if (g < best_gap) {
       best_gap = g;
       best = i;
     }
   }
-  if (best < 0) return noContact();  // no rail under any part of the wheel
-  const double lo = wheel_search_from_m_ + std::max(0, best - 1) * step;
-  const double hi = wheel_search_from_m_ + std::min(samples, best + 1) * step;
-  return evaluateLeft(refine(lo, hi, 1e-9, axle, rail), axle, rail);
+  if (best < 0) return noContactBranches();  // no rail under any part of the wheel
+  const auto refineAround = [&](int i) {
+    const double lo = wheel_search_from_m_ + std::max(0, i - 1) * step;
+    const double hi = wheel_search_from_m_ + std::min(samples, i + 1) * step;
+    return refine(lo, hi, 1e-9, axle, rail);
+  };
+  ContactBranches result;
+  const double first_u = refineAround(best);
+  result.branch[0] = evaluateLeft(first_u, axle, rail);
+  result.count = 1;
+  // The second branch: the lowest other interior local minimum of the samples, refined, at
+  // least kJumpThreshold along the wheel from the first and within the window above it. The
+  // measured profiles ripple, so the samples have many shallow minima: only those whose
+  // parabola through three samples comes within the window (plus a margin for the parabola's
+  // error) are refined.
+  const double first_gap = result.branch[0].vertical_gap_m;
+  const double window = settings_.second_branch_window_m;
+  double second_u = 0.0, second_gap = first_gap + window;
+  bool second = false;
+  for (int i = 1; i < samples; ++i) {
+    if (i == best || !(gaps[i] <= gaps[i - 1] && gaps[i] <= gaps[i + 1])) continue;
+    if (std::abs(wheel_search_from_m_ + i * step - first_u) < kJumpThreshold - step) continue;
+    const double curvature = gaps[i + 1] - 2.0 * gaps[i] + gaps[i - 1];
+    const double slope = gaps[i + 1] - gaps[i - 1];
+    const double estimate = curvature > 0.0 ? gaps[i] - slope * slope / (8.0 * curvature) : gaps[i];
+    if (estimate > second_gap + kParabolaMargin) continue;
+    const double u = refineAround(i);
+    if (std::abs(u - first_u) < kJumpThreshold) continue;
+    const double g = gapAt(u, axle, rail);
+    if (g <= second_gap) {
+      second_gap = g;
+      second_u = u;
+      second = true;
+    }
+  }
+  if (second) {
+    result.branch[1] = evaluateLeft(second_u, axle, rail);
+    result.count = 2;
+  }
+  return result;
 }
 
 void WheelRailGeometry::tabulate(double lateral_range_m, double lateral_step_m,
@@ -324,14 +389,18 @@ void WheelRailGeometry::tabulate(double lateral_range_m, double lateral_step_m,
   table->roll_step = roll_step_rad;
   table->lateral_min = -0.5 * (table->lateral_count - 1) * lateral_step_m;
   table->roll_min = -0.5 * (table->roll_count - 1) * roll_step_rad;
-  table->contact_u.resize(static_cast<size_t>(table->lateral_count) * table->roll_count);
+  const size_t nodes = static_cast<size_t>(table->lateral_count) * table->roll_count;
+  table->contact_u.resize(nodes);
+  table->second_u.assign(nodes, std::numeric_limits<double>::quiet_NaN());
   for (int j = 0; j < table->roll_count; ++j) {
     for (int i = 0; i < table->lateral_count; ++i) {
       WheelsetPose pose;
       pose.lateral_m = table->lateral_min + i * lateral_step_m;
       pose.roll_rad = table->roll_min + j * roll_step_rad;
-      table->contact_u[static_cast<size_t>(j) * table->lateral_count + i] =
-          solveLeft(pose, RailPose{}).wheel_profile_y_m;
+      const ContactBranches branches = solveLeftBranches(pose, RailPose{});
+      table->contact_u[table->node(i, j)] = branches.branch[0].wheel_profile_y_m;
+      if (branches.count == 2)
+        table->second_u[table->node(i, j)] = branches.branch[1].wheel_profile_y_m;
     }
   }
   table_ = table;
@@ -339,12 +408,18 @@ void WheelRailGeometry::tabulate(double lateral_range_m, double lateral_step_m,
 
 ContactGeometry WheelRailGeometry::lookup(WheelSide side, const WheelsetPose& wheelset_in,
                                           const RailPose& rail_in) const {
-  return lookup(side, wheelset_in, rail_in, PoseTrig::of(wheelset_in));
+  return lookupBranches(side, wheelset_in, rail_in, PoseTrig::of(wheelset_in)).branch[0];
 }
 
-ContactGeometry WheelRailGeometry::lookup(WheelSide side, const WheelsetPose& wheelset_in,
-                                          const RailPose& rail_in, const PoseTrig& trig_in) const {
-  if (!table_ || !finite(wheelset_in, rail_in)) return solve(side, wheelset_in, rail_in);
+ContactBranches WheelRailGeometry::lookupBranches(WheelSide side, const WheelsetPose& wheelset_in,
+                                                  const RailPose& rail_in) const {
+  return lookupBranches(side, wheelset_in, rail_in, PoseTrig::of(wheelset_in));
+}
+
+ContactBranches WheelRailGeometry::lookupBranches(WheelSide side, const WheelsetPose& wheelset_in,
+                                                  const RailPose& rail_in,
+                                                  const PoseTrig& trig_in) const {
+  if (!table_ || !finite(wheelset_in, rail_in)) return solveBranches(side, wheelset_in, rail_in);
   const bool right = side == WheelSide::kRight;
   const WheelsetPose wheelset = right ? mirrored(wheelset_in) : wheelset_in;
   const RailPose rail = right ? mirrored(rail_in) : rail_in;
@@ -365,22 +440,30 @@ ContactGeometry WheelRailGeometry::lookup(WheelSide side, const WheelsetPose& wh
   const double fj = (roll - t.roll_min) / t.roll_step;
   const int i = static_cast<int>(std::floor(fi)), j = static_cast<int>(std::floor(fj));
   if (i < 0 || j < 0 || i + 1 >= t.lateral_count || j + 1 >= t.roll_count) {
-    return solve(side, wheelset_in, rail_in);
+    return solveBranches(side, wheelset_in, rail_in);
   }
-  std::array<double, 4> corners = {t.at(i, j), t.at(i + 1, j), t.at(i, j + 1), t.at(i + 1, j + 1)};
+  const std::array<double, 4> firsts = {t.at(i, j), t.at(i + 1, j), t.at(i, j + 1),
+                                        t.at(i + 1, j + 1)};
+  // The corners' contact coordinates of both branches, for the brackets below.
+  std::array<double, 8> corners;
+  int count = 0;
+  for (double u : firsts) corners[count++] = u;
+  for (double u :
+       {t.secondAt(i, j), t.secondAt(i + 1, j), t.secondAt(i, j + 1), t.secondAt(i + 1, j + 1)}) {
+    if (!std::isnan(u)) corners[count++] = u;
+  }
   const double wi = fi - i, wj = fj - j;
-  // Bilinear interpolation; the corners are sorted below, so take it first.
-  const double interpolated = (1 - wi) * (1 - wj) * corners[0] + wi * (1 - wj) * corners[1] +
-                              (1 - wi) * wj * corners[2] + wi * wj * corners[3];
-  double u;
+  const double interpolated = (1 - wi) * (1 - wj) * firsts[0] + wi * (1 - wj) * firsts[1] +
+                              (1 - wi) * wj * firsts[2] + wi * wj * firsts[3];
+  const double fallback_u = *std::min_element(firsts.begin(), firsts.end());
+  const auto [low, high] = std::minmax_element(firsts.begin(), firsts.end());
+  ContactBranches result;
+  std::array<double, 2> chosen_u = {interpolated, 0.0};
   bool unchecked = false;  // u is a sole branch's candidate whose gap was not compared
-  const double fallback_u = *std::min_element(corners.begin(), corners.end());
-  const auto [low, high] = std::minmax_element(corners.begin(), corners.end());
-  if (*high - *low < kSteepSpread) {
-    u = interpolated;
-    // The table is built without yaw. On the flange, where a micrometre along the profile is
-    // several micrometres of height, yaw's shift of the contact is corrected by one parabolic
-    // step of the gap around the interpolated point.
+  // The table is built without yaw. On the flange, where a micrometre along the profile is
+  // several micrometres of height, yaw's shift of the contact is corrected by one parabolic
+  // step of the gap around the interpolated point.
+  const auto correctForYaw = [&](double& u) {
     if (wheelset.yaw_rad != 0.0 && std::abs(wheel_.sample(u).slope) > kFlangeSlope) {
       const double h = kParabolaStep;
       const double gm = gapAt(u - h, axle, rail), g0 = gapAt(u, axle, rail),
@@ -388,27 +471,80 @@ ContactGeometry WheelRailGeometry::lookup(WheelSide side, const WheelsetPose& wh
       const double curvature = gm - 2 * g0 + gp;
       if (curvature > 0.0) u += std::clamp(0.5 * h * (gm - gp) / curvature, -h, h);
     }
+  };
+  // Two branches at every corner, each moving slowly: each is interpolated like a single one,
+  // the side nearer the field (lower u) with its kind and the other with its own.
+  std::array<double, 4> field_side, flange_side;
+  bool two_smooth = count == 8;
+  for (int c = 0; c < 4 && two_smooth; ++c) {
+    field_side[c] = std::min(corners[c], corners[c + 4]);
+    flange_side[c] = std::max(corners[c], corners[c + 4]);
+  }
+  const auto bilinear = [&](const std::array<double, 4>& v) {
+    return (1 - wi) * (1 - wj) * v[0] + wi * (1 - wj) * v[1] + (1 - wi) * wj * v[2] +
+           wi * wj * v[3];
+  };
+  // A branch whose corners spread is refined like a steep single branch on the tread (Newton
+  // from the interpolated point); a steep branch on the flange root needs the scan below.
+  const auto branchAt = [&](const std::array<double, 4>& v, double& u) {
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    u = bilinear(v);
+    if (*hi - *lo < kSteepSpread) {
+      correctForYaw(u);
+      return true;
+    }
+    if (std::abs(wheel_.sample(u).slope) >= kFlangeSlope) return false;
+    u = newtonRefine(u, axle, rail);
+    return true;
+  };
+  if (two_smooth) {
+    two_smooth = *std::min_element(flange_side.begin(), flange_side.end()) -
+                         *std::max_element(field_side.begin(), field_side.end()) >=
+                     kJumpThreshold &&
+                 branchAt(field_side, chosen_u[0]) && branchAt(flange_side, chosen_u[1]);
+  }
+  if (count == 4 && *high - *low < kSteepSpread) {
+    result.count = 1;
+    correctForYaw(chosen_u[0]);
+  } else if (two_smooth) {
+    result.count = 2;
   } else {
-    // The contact point sweeps fast or jumps inside this cell: each branch of corner solutions
-    // is refined locally and the lower gap wins (a physical jump happens where two cross).
-    std::sort(corners.begin(), corners.end());
-    const bool jump = corners[3] - corners[0] >= kJumpThreshold;
-    u = corners[0];
-    double best_gap = kInfinity;
-    bool first_branch_only = true;
-    for (size_t first = 0; first < corners.size();) {
-      size_t last = first;
-      while (last + 1 < corners.size() && corners[last + 1] - corners[last] < kJumpThreshold)
-        ++last;
+    // The contact point sweeps fast, jumps inside this cell, or has a second branch: each
+    // branch of corner solutions is refined locally, and the two lowest are kept.
+    // Insertion sort of at most eight values (std::sort on a partial range of a std::array trips
+    // GCC 12's -Warray-bounds).
+    for (int a = 1; a < count; ++a) {
+      for (int b = a; b > 0 && corners[b] < corners[b - 1]; --b)
+        std::swap(corners[b], corners[b - 1]);
+    }
+    const bool jump = corners[count - 1] - corners[0] >= kJumpThreshold;
+    std::array<double, 2> best_gap = {kInfinity, kInfinity};
+    chosen_u = {corners[0], corners[0]};
+    int found = 0;
+    for (int first = 0; first < count;) {
+      int last = first;
+      while (last + 1 < count && corners[last + 1] - corners[last] < kJumpThreshold) ++last;
       double candidate;
       if (jump) {
-        // A branch of a jump cell (usually the tread): a local minimum near its corners.
-        const double from = corners[first] - kJumpMargin, to = corners[last] + kJumpMargin;
-        candidate = refine(from, to, kBranchTolerance, axle, rail);
-        // A minimum at the bracket's end lies outside it: on a near-conformal tread the branch
-        // moves by millimetres per milliradian, faster than the margin. Only the search finds it.
-        if (candidate - from < 2 * kBranchTolerance || to - candidate < 2 * kBranchTolerance) {
-          return solve(side, wheelset_in, rail_in);
+        // A branch of a jump cell (usually the tread): a local minimum near its corners. On a
+        // near-conformal tread the branch moves by millimetres per milliradian, faster than the
+        // margin, so a minimum at the bracket's end lies outside it: the bracket is widened
+        // toward it (short of the neighbouring branch), then only the search finds it.
+        double from = corners[first] - kJumpMargin, to = corners[last] + kJumpMargin;
+        const double lowest = first > 0 ? corners[first - 1] + kJumpMargin : wheel_search_from_m_;
+        const double highest =
+            last + 1 < count ? corners[last + 1] - kJumpMargin : wheel_search_to_m_;
+        for (int widening = 0;; ++widening) {
+          candidate = refine(from, to, kBranchTolerance, axle, rail);
+          const bool at_low = candidate - from < 2 * kBranchTolerance;
+          const bool at_high = to - candidate < 2 * kBranchTolerance;
+          if (!at_low && !at_high) break;
+          if (widening == kMaxWidenings || (at_low && from <= lowest) ||
+              (at_high && to >= highest)) {
+            return solveBranches(side, wheelset_in, rail_in);
+          }
+          if (at_low) from = std::max(lowest, from - kWidening);
+          if (at_high) to = std::min(highest, to + kWidening);
         }
       } else if (std::abs(wheel_.sample(0.5 * (corners[first] + corners[last])).slope) <
                  kFlangeSlope) {
@@ -432,29 +568,54 @@ ContactGeometry WheelRailGeometry::lookup(WheelSide side, const WheelsetPose& wh
         candidate = refine(std::max(from, scan_best - h), std::min(to, scan_best + h),
                            kBranchTolerance, axle, rail);
       }
+      const bool only = first == 0 && last + 1 == count;
       first = last + 1;
-      if (first_branch_only && first == corners.size()) {
+      if (only) {
         // The only branch: its gap decides nothing unless it is not finite, which the exact
         // evaluation below shows too (it computes the same gap); then u falls back as before.
-        u = candidate;
+        chosen_u[0] = candidate;
+        found = 1;
         unchecked = true;
         break;
       }
-      first_branch_only = false;
       const double g = gapAt(candidate, axle, rail);
-      if (g < best_gap) {
-        best_gap = g;
-        u = candidate;
+      if (g < best_gap[0]) {
+        best_gap[1] = best_gap[0];
+        chosen_u[1] = chosen_u[0];
+        best_gap[0] = g;
+        chosen_u[0] = candidate;
+      } else if (g < best_gap[1]) {
+        best_gap[1] = g;
+        chosen_u[1] = candidate;
       }
+      ++found;
+    }
+    result.count = 1;
+    if (found >= 2 && best_gap[1] - best_gap[0] <= settings_.second_branch_window_m &&
+        std::abs(chosen_u[1] - chosen_u[0]) >= 0.5 * kJumpThreshold) {
+      result.count = 2;
     }
   }
   // Evaluate the geometry exactly at the interpolated contact coordinate: the gap is stationary
   // there, so its error is second order in the interpolation error of u.
-  ContactGeometry result = evaluateLeft(u, axle, rail);
-  if (unchecked && !(result.vertical_gap_m < kInfinity))
-    result = evaluateLeft(fallback_u, axle, rail);
-  if (!std::isfinite(result.vertical_gap_m)) return solve(side, wheelset_in, rail_in);
-  result.from_table = true;
+  for (int k = 0; k < result.count; ++k) {
+    ContactGeometry& g = result.branch[k];
+    g = evaluateLeft(chosen_u[k], axle, rail);
+    if (k == 0 && unchecked && !(g.vertical_gap_m < kInfinity))
+      g = evaluateLeft(fallback_u, axle, rail);
+    if (!std::isfinite(g.vertical_gap_m)) return solveBranches(side, wheelset_in, rail_in);
+    g.from_table = true;
+  }
+  if (two_smooth) {
+    // Order the interpolated pair by gap; the upper one counts only within the window.
+    if (result.branch[1].vertical_gap_m < result.branch[0].vertical_gap_m) {
+      std::swap(result.branch[0], result.branch[1]);
+    }
+    if (result.branch[1].vertical_gap_m - result.branch[0].vertical_gap_m >
+        settings_.second_branch_window_m) {
+      result.count = 1;
+    }
+  }
   if (right) mirror(result);
   return result;
 }

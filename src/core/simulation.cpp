@@ -48,8 +48,7 @@ ScenarioModels::ScenarioModels(const Scenario& scenario)
       geometry(tabulatedGeometry(scenario, vehicle, track)),
       irregularity(buildIrregularity(scenario)) {}
 
-Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario,
-                       const WheelRailContactSettings& contact)
+Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario)
     : models_(models),
       scenario_(scenario),
       zhai_(scenario.dt_s),
@@ -57,7 +56,8 @@ Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario,
       newmark_vehicle_(models.vehicle, scenario.dt_s),
       newmark_track_(models.track, scenario.dt_s),
       iteration_(scenario.solver.coupling),
-      contact_(models.vehicle, models.track, models.geometry, contact) {
+      contact_(models.vehicle, models.track, models.geometry,
+               wheelRailContactSettings(models.track.parameters())) {
   validate(scenario.solver.predictor);
   const VehicleModel& vehicle = models_.vehicle;
   const TrackModel& track = models_.track;

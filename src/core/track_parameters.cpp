@@ -75,6 +75,10 @@ const ParameterTable<TrackParameters>& trackParameterTable() {
     t.addReal("wheel_rail.friction_coefficient", &P::friction_coefficient,
               Dimension::kDimensionless, Range::closed(0.0, 1.0),
               "wheel-rail friction coefficient");
+    t.addReal("wheel_rail.branch_blend_gap", &P::contact_branch_blend_gap_m, Dimension::kLength,
+              Range::closed(0.0, 1e-5),
+              "epsilon, gap difference over which the contact passes between two nearly equal "
+              "minima of the wheel-rail gap (0: the paper's single point)");
     t.addCount("model.modes_per_direction", &P::modes_per_direction, Range::closed(1, 2000),
                "K, rail modes per direction (lateral, vertical, torsion); at most the sleepers "
                "in the window");

@@ -1,11 +1,19 @@
 #include "vehicle_track_dynamics/core/wheel_rail_contact.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "vehicle_track_dynamics/core/hertz_normal_force.hpp"
 
 namespace vtd {
+namespace {
+
+// Gap differences beyond kBlendCutoff epsilon give the second patch a weight below 1e-13 (it is
+// dropped); the geometry's window is at least 2 kBlendCutoff epsilon.
+constexpr double kBlendCutoff = 30.0;
+
+}  // namespace
 
 WheelRailPairSettings wheelRailPairSettings(const VehicleParameters& vehicle,
                                             const TrackParameters& track) {
@@ -14,6 +22,18 @@ WheelRailPairSettings wheelRailPairSettings(const VehicleParameters& vehicle,
   settings.gauge_m = track.gauge_m;
   settings.rail_inclination = track.rail_inclination;
   settings.rail_twist_centre_depth_m = track.rail.head_above_twist_centre_m;
+  // The geometry reports second minima far enough above the first that their blend weight,
+  // exp(-window / epsilon), is nil where they stop being reported.
+  settings.second_branch_window_m = std::max(settings.second_branch_window_m,
+                                             2.0 * kBlendCutoff * track.contact_branch_blend_gap_m);
+  return settings;
+}
+
+WheelRailContactSettings wheelRailContactSettings(const TrackParameters& track) {
+  WheelRailContactSettings settings;
+  settings.friction_coefficient = track.friction_coefficient;
+  settings.material.poisson_ratio = track.poisson_ratio;
+  settings.branch_blend_gap_m = track.contact_branch_blend_gap_m;
   return settings;
 }
 
@@ -90,9 +110,48 @@ void WheelRailContactModel::wheelContact(WheelSide side, const WheelKinematics& 
                                          double reference_gap_m, double static_penetration_m,
                                          const WheelRailGeometry::PoseTrig& trig,
                                          WheelContact& c) const {
+  const ContactBranches branches = settings_.use_table
+                                       ? geometry_.lookupBranches(side, k.pose, k.rail, trig)
+                                       : geometry_.solveBranches(side, k.pose, k.rail);
+  // Two nearly equal gap minima: the single-point contact would jump between them (a relay that
+  // chatters at the step's frequency, docs/MODEL.md). Their forces are blended over epsilon.
+  const double second_weight = secondPatchWeight(branches);
+  patchContact(branches.branch[0], k, reference_gap_m, static_penetration_m, trig, c);
+  if (second_weight == 0.0) return;
+  WheelContact second;
+  patchContact(branches.branch[1], k, reference_gap_m, static_penetration_m, trig, second);
+  const double first_weight = 1.0 - second_weight;
+  // Moments about the first patch's point, where assembleForces() applies the force: each
+  // patch's own moment plus the couple of the second's force about the first's point. The rail
+  // side uses the same couple (its points differ from the wheel's by the gaps, micrometres).
+  const Eigen::Vector3d lever =
+      second.geometry.from_wheelset_centre_m - c.geometry.from_wheelset_centre_m;
+  c.moment_on_wheel_nm =
+      first_weight * c.moment_on_wheel_nm +
+      second_weight * (second.moment_on_wheel_nm + lever.cross(second.force_on_wheel_n));
+  c.force_on_wheel_n = first_weight * c.force_on_wheel_n + second_weight * second.force_on_wheel_n;
+  c.normal_force_n = first_weight * c.normal_force_n + second_weight * second.normal_force_n;
+  c.normal_force_on_wheel_n =
+      first_weight * c.normal_force_on_wheel_n + second_weight * second.normal_force_on_wheel_n;
+  c.normal_compression_m =
+      first_weight * c.normal_compression_m + second_weight * second.normal_compression_m;
+  c.creep_forces.longitudinal_n = first_weight * c.creep_forces.longitudinal_n +
+                                  second_weight * second.creep_forces.longitudinal_n;
+  c.creep_forces.lateral_n =
+      first_weight * c.creep_forces.lateral_n + second_weight * second.creep_forces.lateral_n;
+  c.creep_forces.spin_moment_nm = first_weight * c.creep_forces.spin_moment_nm +
+                                  second_weight * second.creep_forces.spin_moment_nm;
+  c.in_contact = c.in_contact || second.in_contact;
+  c.coefficients_clamped = c.coefficients_clamped || second.coefficients_clamped;
+  c.second_patch_weight = second_weight;
+}
+
+void WheelRailContactModel::patchContact(const ContactGeometry& geometry, const WheelKinematics& k,
+                                         double reference_gap_m, double static_penetration_m,
+                                         const WheelRailGeometry::PoseTrig& trig,
+                                         WheelContact& c) const {
   c = WheelContact{};
-  c.geometry = settings_.use_table ? geometry_.lookup(side, k.pose, k.rail, trig)
-                                   : geometry_.solve(side, k.pose, k.rail);
+  c.geometry = geometry;
   const ContactGeometry& g = c.geometry;
   // Eq. (22)-(23): the vertical penetration relative to the reference state, turned into the
   // normal compression of the inclined contact (see docs/MODEL.md for the cos reading).
@@ -143,8 +202,9 @@ void WheelRailContactModel::wheelContact(WheelSide side, const WheelKinematics& 
       c.ellipse, shear_modulus_pa_, settings_.material.poisson_ratio, &c.coefficients_clamped);
   c.creep_forces = fastsim_.evaluate(c.ellipse, c.normal_force_n, c.creepages,
                                      settings_.friction_coefficient, flexibilities);
-  c.force_on_wheel_n =
-      c.creep_forces.longitudinal_n * x_c + c.creep_forces.lateral_n * y_c + c.normal_force_n * z_c;
+  c.normal_force_on_wheel_n = c.normal_force_n * z_c;
+  c.force_on_wheel_n = c.creep_forces.longitudinal_n * x_c + c.creep_forces.lateral_n * y_c +
+                       c.normal_force_on_wheel_n;
   c.moment_on_wheel_nm = c.creep_forces.spin_moment_nm * z_c;
 }
 
@@ -154,7 +214,8 @@ void WheelRailContactModel::setReference(const VehicleState& vehicle, const Trac
   for (int wheel = 0; wheel < kWheels; ++wheel) {
     const WheelKinematics k = kinematicsOf(wheel, vehicle, track, 0.0, wheel_shapes, irregularity);
     const WheelSide side = static_cast<WheelSide>(wheel % 2);
-    const ContactGeometry g = geometry_.solve(side, k.pose, k.rail);
+    const ContactBranches branches = geometry_.solveBranches(side, k.pose, k.rail);
+    const ContactGeometry& g = branches.branch[0];
     const auto& load = vehicle_.staticWheelLoads()[wheel / 2];
     const double static_load = side == WheelSide::kLeft ? load.left_n : load.right_n;
     // The normal force whose vertical component carries the static load, and the vertical
@@ -162,8 +223,38 @@ void WheelRailContactModel::setReference(const VehicleState& vehicle, const Trac
     const double cos_angle = g.normal.z();
     const double normal = static_load / cos_angle;
     reference_gap_m_[wheel] = g.vertical_gap_m;
-    static_penetration_m_[wheel] = hertz_constant_ * std::cbrt(normal * normal) / cos_angle;
+    double penetration = hertz_constant_ * std::cbrt(normal * normal) / cos_angle;
+    const double second_weight = secondPatchWeight(branches);
+    if (second_weight > 0.0) {
+      // The blended patches carry the load together: Newton on the vertical penetration d of
+      // (1 - w) N(d c_1) c_1 + w N((d - D) c_2) c_2 = load, D the second's extra gap. The left
+      // side is convex and increasing, so from the single patch's d (below the root) Newton
+      // steps once past the root and then falls monotonically onto it.
+      const double extra_gap = branches.branch[1].vertical_gap_m - g.vertical_gap_m;
+      const double c1 = cos_angle, c2 = branches.branch[1].normal.z();
+      for (int iteration = 0; iteration < 50; ++iteration) {
+        const double n1 = hertzNormalForce(penetration * c1, hertz_constant_);
+        const double n2 = hertzNormalForce((penetration - extra_gap) * c2, hertz_constant_);
+        const double residual =
+            (1.0 - second_weight) * n1 * c1 + second_weight * n2 * c2 - static_load;
+        const double slope =
+            (1.0 - second_weight) * 1.5 * n1 / penetration * c1 +
+            (n2 > 0.0 ? second_weight * 1.5 * n2 / (penetration - extra_gap) * c2 : 0.0);
+        const double change = residual / slope;
+        penetration -= change;
+        if (std::abs(change) < 1e-15) break;
+      }
+    }
+    static_penetration_m_[wheel] = penetration;
   }
+}
+
+double WheelRailContactModel::secondPatchWeight(const ContactBranches& branches) const {
+  const double epsilon = settings_.branch_blend_gap_m;
+  if (branches.count < 2 || !(epsilon > 0.0)) return 0.0;
+  const double excess =
+      (branches.branch[1].vertical_gap_m - branches.branch[0].vertical_gap_m) / epsilon;
+  return excess < kBlendCutoff ? 1.0 / (1.0 + std::exp(excess)) : 0.0;
 }
 
 void WheelRailContactModel::evaluate(const VehicleState& vehicle, const TrackState& track,

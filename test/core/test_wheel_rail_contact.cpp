@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -128,7 +129,7 @@ TEST(WheelRailContact, StaticStateCarriesTheStaticLoads) {
     ASSERT_TRUE(c.in_contact);
     // Spin creep adds a small lateral force whose vertical part shifts P by well under 0.1 %.
     EXPECT_NEAR(c.vertical_force_n(), expected, 1e-3 * expected) << wheel;
-    EXPECT_NEAR(c.normal_force_n * c.geometry.normal.z(), expected, 1e-6 * expected);
+    EXPECT_NEAR(c.normal_force_on_wheel_n.z(), expected, 1e-6 * expected) << wheel;
     EXPECT_NEAR(c.creepages.longitudinal, 0.0, 1e-9);
     EXPECT_GT(c.ellipse.a_m, 3e-3);
     EXPECT_LT(c.ellipse.a_m, 9e-3);
@@ -173,7 +174,7 @@ TEST(WheelRailContact, ForcesStayContinuousAcrossTheFlangeApartFromTheJump) {
   const WheelRailContactModel online(f.vehicle, f.track, *f.geometry, online_settings);
   const WheelRailContactModel& fast = *f.contact;
   const double speed = 30.0;
-  double previous_u = 0.0, previous_q = 0.0, previous_p = 0.0;
+  double previous_u = 0.0, previous_q = 0.0, previous_p = 0.0, previous_weight = 0.0;
   int jumps = 0;
   for (int i = 0; i <= 400; ++i) {
     const double y = i * 2e-5;
@@ -192,10 +193,15 @@ TEST(WheelRailContact, ForcesStayContinuousAcrossTheFlangeApartFromTheJump) {
     // Same forces from both paths: within 1 % of the normal force.
     EXPECT_NEAR(a.lateral_force_n(), b.lateral_force_n(), 0.01 * b.normal_force_n) << y;
     EXPECT_NEAR(a.vertical_force_n(), b.vertical_force_n(), 0.01 * b.normal_force_n) << y;
+    // Where two gap minima are nearly equal the forces pass between their patches within a few
+    // steps (TwoNearlyEqualGapMinimaAreBlendedContinuously resolves that); elsewhere they are
+    // smooth.
+    const bool blending = a.second_patch_weight > 1e-3 || previous_weight > 1e-3;
+    previous_weight = a.second_patch_weight;
     if (i > 0) {
       const bool jump = std::abs(a.geometry.wheel_profile_y_m - previous_u) > 0.5e-3;
       jumps += jump;
-      if (!jump) {
+      if (!jump && !blending) {
         EXPECT_LT(std::abs(a.lateral_force_n() - previous_q), 0.05 * a.normal_force_n) << y;
         EXPECT_LT(std::abs(a.vertical_force_n() - previous_p), 0.05 * a.normal_force_n)
             << y << " u " << a.geometry.wheel_profile_y_m << " previous " << previous_u;
@@ -208,6 +214,63 @@ TEST(WheelRailContact, ForcesStayContinuousAcrossTheFlangeApartFromTheJump) {
   RecordProperty("contact_jumps", jumps);
   EXPECT_GE(jumps, 1);  // tread to flange
   EXPECT_LE(jumps, 4);
+}
+
+// The pose of the sweeps below: rigid contact at lateral y, pressed 20 um into the rails.
+WheelRailContactModel::WheelKinematics pressedAt(const WheelRailGeometry& geometry, double y) {
+  const double speed = 30.0;
+  const RigidWheelsetContact rigid = geometry.solveRigid(y);
+  WheelRailContactModel::WheelKinematics k = rolling(speed, 0.43);
+  k.pose.lateral_m = y;
+  k.pose.roll_rad = rigid.roll_rad;
+  k.pose.vertical_m = rigid.vertical_m - 20e-6;
+  const double cr = std::cos(k.pose.roll_rad), sr = std::sin(k.pose.roll_rad);
+  k.angular_velocity_radps = (speed / 0.43) * Eigen::Vector3d(0.0, cr, sr);
+  return k;
+}
+
+TEST(WheelRailContact, TwoNearlyEqualGapMinimaAreBlendedContinuously) {
+  // S1002 on 60E1 at 1:40: near the centre the gap has two minima 10 mm apart (tread and
+  // flange side). A sweep in 1 um steps across the lateral position where they are equal: the
+  // single-point contact (epsilon = 0) jumps there, by more than 1 kN in Q; the blend over
+  // epsilon = 1 um passes between the patches in steps of a few newtons. The table and the
+  // online search agree on the blend.
+  Fixture& f = fixture();
+  WheelRailContactSettings single_settings, online_settings;
+  single_settings.branch_blend_gap_m = 0.0;
+  online_settings.use_table = false;
+  const WheelRailContactModel single(f.vehicle, f.track, *f.geometry, single_settings);
+  const WheelRailContactModel online(f.vehicle, f.track, *f.geometry, online_settings);
+  const WheelRailContactModel& blended = *f.contact;
+  double largest_single_step = 0.0, largest_blended_step = 0.0, largest_weight = 0.0;
+  double largest_table_error = 0.0;
+  WheelContact previous_single, previous_blended;
+  for (int i = 0; i <= 800; ++i) {
+    const WheelRailContactModel::WheelKinematics k = pressedAt(*f.geometry, i * 1e-6);
+    const WheelContact a = blended.wheelContact(WheelSide::kLeft, k, 0.0, 0.0);
+    const WheelContact s = single.wheelContact(WheelSide::kLeft, k, 0.0, 0.0);
+    const WheelContact o = online.wheelContact(WheelSide::kLeft, k, 0.0, 0.0);
+    ASSERT_TRUE(a.in_contact && s.in_contact);
+    largest_table_error =
+        std::max(largest_table_error, (a.force_on_wheel_n - o.force_on_wheel_n).norm());
+    largest_weight =
+        std::max(largest_weight, std::min(a.second_patch_weight, 1.0 - a.second_patch_weight));
+    if (i > 0) {
+      largest_single_step = std::max(
+          largest_single_step, (s.force_on_wheel_n - previous_single.force_on_wheel_n).norm());
+      largest_blended_step = std::max(
+          largest_blended_step, (a.force_on_wheel_n - previous_blended.force_on_wheel_n).norm());
+    }
+    previous_single = s;
+    previous_blended = a;
+  }
+  RecordProperty("largest_single_step_N", std::to_string(largest_single_step));
+  RecordProperty("largest_blended_step_N", std::to_string(largest_blended_step));
+  RecordProperty("largest_table_error_N", std::to_string(largest_table_error));
+  EXPECT_GT(largest_weight, 0.4);  // the sweep crosses the equal-gap position
+  EXPECT_GT(largest_single_step, 1000.0);
+  EXPECT_LT(largest_blended_step, 100.0);
+  EXPECT_LT(largest_table_error, 10.0);
 }
 
 }  // namespace

@@ -4,7 +4,9 @@
 // wheel profile, the point of the wheel's circle whose surface normal has no longitudinal
 // component), the rail profile moved into the absolute frame with the rail's displacement,
 // roll and irregularity (step 3), and the minimum vertical distance between them (Eq. 21),
-// refined between the profile samples. One contact point per wheel.
+// refined between the profile samples. One contact point per wheel, plus, where the gap has a
+// second local minimum nearly as low (a near-conformal tread), that minimum too: the contact
+// model blends the two (docs/MODEL.md, "Two nearly equal gap minima").
 //
 // Frames: REP-103 track axes (x forward, y left, z up), origin on the track centre line at the
 // top-of-rail level of the undisplaced track. The right wheel is computed as the mirror image
@@ -12,6 +14,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,6 +35,9 @@ struct WheelRailPairSettings {
   double rail_twist_centre_depth_m = 0.09453;  ///< h_r: twist centre below the rail top
   /// Wheel profile coordinate of the flange back (S1002: +70 mm from the taping line).
   double flange_back_from_taping_line_m = 0.070;
+  /// A second local minimum of the gap, at least 3 mm along the wheel from the lowest one, is
+  /// reported when its gap exceeds the lowest by at most this (m).
+  double second_branch_window_m = 50e-6;
 };
 
 /// Wheelset pose relative to the undisplaced track (m, rad).
@@ -74,6 +80,13 @@ struct ContactGeometry {
   bool from_table = false;                            ///< true when the fast path answered
 };
 
+/// The lowest minimum of the gap along the wheel and, when there is one within the pair's
+/// second_branch_window_m, the next lowest local minimum at least 3 mm away from it.
+struct ContactBranches {
+  std::array<ContactGeometry, 2> branch;  ///< [0] the lower gap
+  int count = 0;                          ///< 0 (no rail under the wheel), 1 or 2
+};
+
 /// Rigid contact of a whole wheelset on undisplaced rails: roll and vertical position such that
 /// both wheels touch (the classic contact-geometry pre-processing, used by the analysis tool).
 struct RigidWheelsetContact {
@@ -103,10 +116,17 @@ class WheelRailGeometry {
   /// Online search (the reference): the minimum over the contact locus.
   ContactGeometry solve(WheelSide side, const WheelsetPose& wheelset, const RailPose& rail) const;
 
+  /// The online search for both branches (see ContactBranches); branch[0] is solve()'s answer.
+  ContactBranches solveBranches(WheelSide side, const WheelsetPose& wheelset,
+                                const RailPose& rail) const;
+
   /// Fast path: a table over relative lateral displacement and roll, built by tabulate();
-  /// falls back to solve() where the contact point jumps inside a table cell. Yaw enters
-  /// through the contact locus lead only (first order).
+  /// falls back to solve() where a branch's minimum leaves the bracket that its table corners
+  /// give. Yaw enters through the contact locus lead only (first order).
   ContactGeometry lookup(WheelSide side, const WheelsetPose& wheelset, const RailPose& rail) const;
+  /// Both branches by the fast path; branch[0] is lookup()'s answer.
+  ContactBranches lookupBranches(WheelSide side, const WheelsetPose& wheelset,
+                                 const RailPose& rail) const;
 
   /// Builds the table for lookup(): lateral range +/- lateral_range_m with step lateral_step_m,
   /// roll range +/- roll_range_rad with step roll_step_rad.
@@ -130,11 +150,11 @@ class WheelRailGeometry {
     double cos_roll, sin_roll, cos_yaw, sin_yaw;
     static PoseTrig of(const WheelsetPose& pose);
   };
-  /// lookup() with the trig of `wheelset` given (the unmirrored pose's, for either side).
-  ContactGeometry lookup(WheelSide side, const WheelsetPose& wheelset, const RailPose& rail,
-                         const PoseTrig& trig) const;
+  /// lookupBranches() with the trig of `wheelset` given (the unmirrored pose's, for either side).
+  ContactBranches lookupBranches(WheelSide side, const WheelsetPose& wheelset, const RailPose& rail,
+                                 const PoseTrig& trig) const;
   struct Table;
-  ContactGeometry solveLeft(const WheelsetPose& wheelset, const RailPose& rail) const;
+  ContactBranches solveLeftBranches(const WheelsetPose& wheelset, const RailPose& rail) const;
   struct Axle;  // axle direction and wheelset centre of one pose
   ContactGeometry evaluateLeft(double u, const Axle& axle, const RailPose& rail) const;
   Eigen::Vector3d locusPoint(double u, const Axle& axle, ProfileSample& wheel_sample,

@@ -72,9 +72,9 @@ struct SimulationState {
 
 class Simulation {
  public:
-  /// The models must outlive the simulation. Throws ConfigError for bad solver settings.
-  Simulation(const ScenarioModels& models, const Scenario& scenario,
-             const WheelRailContactSettings& contact = {});
+  /// The models must outlive the simulation; the contact settings (friction, Poisson's ratio,
+  /// epsilon) come from the track's parameters. Throws ConfigError for bad solver settings.
+  Simulation(const ScenarioModels& models, const Scenario& scenario);
 
   /// Vehicle at equilibrium (plus the scenario's initial wheelset offset), track statically
   /// deflected under the static wheel loads, forces evaluated at t_0.

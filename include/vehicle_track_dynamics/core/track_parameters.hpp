@@ -49,8 +49,11 @@ struct TrackParameters {
   double rail_inclination = 1.0 / 40.0;  ///< cant as a slope (tan)
   double poisson_ratio = 0.3;            ///< wheel and rail
   double friction_coefficient = 0.35;    ///< wheel-rail
-  int modes_per_direction = 100;         ///< K, rail modes per bending/torsion direction
-  int sleepers_in_window = 100;          ///< N_s, sleepers under the moving track window
+  /// epsilon: gap difference (m) over which the contact passes between two nearly equal gap
+  /// minima (docs/MODEL.md, "Two nearly equal gap minima"); 0 is the paper's single point.
+  double contact_branch_blend_gap_m = 1e-6;
+  int modes_per_direction = 100;  ///< K, rail modes per bending/torsion direction
+  int sleepers_in_window = 100;   ///< N_s, sleepers under the moving track window
 };
 
 /// The field table of TrackParameters.

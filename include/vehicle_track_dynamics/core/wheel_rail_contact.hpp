@@ -31,7 +31,13 @@ struct WheelRailContactSettings {
   ElasticMaterial material;  ///< wheel and rail steel
   FastsimSettings fastsim;
   bool use_table = true;  ///< tabulated geometry (verified against the online search)
+  /// epsilon (m): where the gap has two nearly equal minima, the second's forces get the weight
+  /// 1 / (1 + exp((g_2 - g_1) / epsilon)) and the first's the rest; 0 keeps the lowest only.
+  double branch_blend_gap_m = 1e-6;
 };
+
+/// The contact settings a track file gives: friction, Poisson's ratio and epsilon.
+WheelRailContactSettings wheelRailContactSettings(const TrackParameters& track);
 
 /// Everything known about one wheel's contact after an evaluation. Track axes (REP-103).
 struct WheelContact {
@@ -43,10 +49,14 @@ struct WheelContact {
   CreepForces creep_forces;  ///< contact frame, on the wheel
   ContactEllipse ellipse;
   bool coefficients_clamped = false;  ///< a/b beyond Kalker's table: its end values were used
-  Eigen::Vector3d force_on_wheel_n = Eigen::Vector3d::Zero();       ///< x, y = Q, z = P
-  Eigen::Vector3d moment_on_wheel_nm = Eigen::Vector3d::Zero();     ///< spin moment vector
-  double lateral_force_n() const { return force_on_wheel_n.y(); }   ///< Q
-  double vertical_force_n() const { return force_on_wheel_n.z(); }  ///< P
+  /// Weight of the second gap minimum's patch in the forces (0: single point). The geometry,
+  /// creepages and ellipse reported are the dominant patch's; forces and moments are blended.
+  double second_patch_weight = 0.0;
+  Eigen::Vector3d force_on_wheel_n = Eigen::Vector3d::Zero();         ///< x, y = Q, z = P
+  Eigen::Vector3d normal_force_on_wheel_n = Eigen::Vector3d::Zero();  ///< its normal part
+  Eigen::Vector3d moment_on_wheel_nm = Eigen::Vector3d::Zero();       ///< spin moment vector
+  double lateral_force_n() const { return force_on_wheel_n.y(); }     ///< Q
+  double vertical_force_n() const { return force_on_wheel_n.z(); }    ///< P
 };
 using WheelContactSet = std::array<WheelContact, kWheels>;
 
@@ -122,6 +132,12 @@ class WheelRailContactModel {
   void wheelContact(WheelSide side, const WheelKinematics& k, double reference_gap_m,
                     double static_penetration_m, const WheelRailGeometry::PoseTrig& trig,
                     WheelContact& contact) const;
+  // The weight of branch[1]'s patch: 1 / (1 + exp(extra gap / epsilon)), 0 beyond the cutoff.
+  double secondPatchWeight(const ContactBranches& branches) const;
+  // Normal force, creepages and creep forces of one patch at the given geometry.
+  void patchContact(const ContactGeometry& geometry, const WheelKinematics& k,
+                    double reference_gap_m, double static_penetration_m,
+                    const WheelRailGeometry::PoseTrig& trig, WheelContact& contact) const;
 
   const VehicleModel& vehicle_;
   const TrackModel& track_;
