@@ -3,11 +3,10 @@
 // compares Q and P of all 8 wheels, every 2 ms, with test/data/regression/<case>.csv, which
 // holds per row the instantaneous forces and their means over the 2 ms ending at that row.
 //
-// Tolerance: 0.1 % of the static wheel load (about 50 N). On the profile scenario every
-// instantaneous sample must agree. On the alignment and random scenarios the single contact
-// point can chatter for some ms between two nearly equal gap minima (docs/MODEL.md), and a
-// round-off change may pick the other minimum in a step, so there the 2 ms means must agree
-// and the instantaneous samples are only reported.
+// Tolerance: 0.1 % of the static wheel load (about 50 N), on every instantaneous sample and on
+// the 2 ms means. (Before the contact blended two nearly equal gap minima, docs/MODEL.md, the
+// single contact point could chatter between them on the alignment and random scenarios, and
+// only the means could be compared there.)
 //
 // VTD_REGRESSION_WRITE=1 rewrites the reference files instead of comparing (make them from a
 // commit whose answers are trusted, never from the change under test).
@@ -110,7 +109,6 @@ std::vector<Row> read(const std::string& path) {
 struct Case {
   const char* scenario;
   const char* method;
-  bool sample_by_sample;  // false where the contact point may chatter (see the top)
 };
 
 class Regression : public ::testing::TestWithParam<Case> {};
@@ -161,17 +159,15 @@ TEST_P(Regression, ForceHistoriesMatchTheReference) {
       worst_mean, channelName(worst_mean_channel).c_str(), worst_mean_time, samples_beyond,
       rows.size());
   EXPECT_LE(worst_mean, tolerance) << channelName(worst_mean_channel) << " at " << worst_mean_time;
-  if (c.sample_by_sample) {
-    EXPECT_LE(worst_now, tolerance) << channelName(worst_now_channel) << " at " << worst_now_time;
-  }
+  EXPECT_LE(worst_now, tolerance) << channelName(worst_now_channel) << " at " << worst_now_time;
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperScenarios, Regression,
-                         ::testing::Values(Case{"paper_periodic_profile_short", "wlse", true},
-                                           Case{"paper_periodic_profile_short", "direct", true},
-                                           Case{"paper_periodic_alignment_short", "wlse", false},
-                                           Case{"paper_random_200kmh_short", "wlse", false},
-                                           Case{"paper_random_200kmh_short", "direct", false}),
+                         ::testing::Values(Case{"paper_periodic_profile_short", "wlse"},
+                                           Case{"paper_periodic_profile_short", "direct"},
+                                           Case{"paper_periodic_alignment_short", "wlse"},
+                                           Case{"paper_random_200kmh_short", "wlse"},
+                                           Case{"paper_random_200kmh_short", "direct"}),
                          [](const ::testing::TestParamInfo<Case>& info) {
                            return std::string(info.param.scenario) + "_" + info.param.method;
                          });
