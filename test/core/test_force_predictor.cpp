@@ -479,10 +479,10 @@ TEST(ForcePredictorBank, SixteenChannelsWithoutHeapAllocation) {
 #ifdef VTD_SOURCE_DIR
 TEST(ForcePredictor, OnSimulatedWheelRailForces) {
   // Q and P of wheelset 1 from the smooth-track run at 200 km/h after a vertical and lateral
-  // kick, 0.3 s. The contact forces jump by up to 1.1 kN in a step (flange contact, contact
-  // point jumps), so prediction can win only between jumps. Required for each channel: at least
-  // as many steps within the 0.5 N tolerance as the last value, and a worst error within 10 %
-  // of the last value's (no blow-up after jumps).
+  // kick, 0.3 s. The forces change by up to a few newtons per step where the contact passes
+  // between the tread and the flange-side patch (docs/MODEL.md 5.9). Required for each channel:
+  // at least as many steps within the 0.5 N tolerance as the last value, and a worst error
+  // within 10 % plus the tolerance of the last value's (no blow-up after fast changes).
   const std::string path = std::string(VTD_SOURCE_DIR) + "/config/scenarios/smooth_track.yaml";
   const Scenario scenario = loadScenario(path, {"speed_kmh=200"});
   const ScenarioModels models(scenario);
@@ -512,7 +512,7 @@ TEST(ForcePredictor, OnSimulatedWheelRailForces) {
     const double last_share = double(last_within) / (channels[c].size() - 1001);
     const ErrorStatistics wlse = predictionErrors(ForcePredictor(), channels[c], 1001);
     EXPECT_GE(wlse.within_tolerance, last_share) << names[c];
-    EXPECT_LT(wlse.max, 1.1 * last_max) << names[c];
+    EXPECT_LT(wlse.max, 1.1 * last_max + kForceTolerance) << names[c];
     RecordProperty(std::string(names[c]) + "_within_tolerance_wlse",
                    significant(wlse.within_tolerance));
     RecordProperty(std::string(names[c]) + "_within_tolerance_last", significant(last_share));
