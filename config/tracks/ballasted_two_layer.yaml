@@ -43,7 +43,7 @@ rail_inclination: 0.025 1                     # 1:40
 wheel_rail:
   poisson_ratio: 0.3 1
   friction_coefficient: 0.35 1
-  branch_blend_gap: 1.0e-6 m                  # epsilon, not in the paper (docs/MODEL.md)
+  branch_blend_gap: 0.5e-6 m                  # epsilon, not in the paper (docs/MODEL.md)
 
 model:
   modes_per_direction: 100                    # K

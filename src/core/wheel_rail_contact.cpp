@@ -9,9 +9,10 @@
 namespace vtd {
 namespace {
 
-// Gap differences beyond kBlendCutoff epsilon give the second patch a weight below 1e-13 (it is
-// dropped); the geometry's window is at least 2 kBlendCutoff epsilon.
-constexpr double kBlendCutoff = 30.0;
+// Gap differences beyond kBlendCutoff epsilon give the second patch a weight below 1e-6, which
+// is dropped (a step of at most 1e-6 of the two patches' force difference, millinewtons); the
+// geometry's window is at least 2 kBlendCutoff epsilon.
+constexpr double kBlendCutoff = 14.0;
 
 }  // namespace
 

@@ -231,10 +231,10 @@ WheelRailContactModel::WheelKinematics pressedAt(const WheelRailGeometry& geomet
 
 TEST(WheelRailContact, TwoNearlyEqualGapMinimaAreBlendedContinuously) {
   // S1002 on 60E1 at 1:40: near the centre the gap has two minima 10 mm apart (tread and
-  // flange side). A sweep in 1 um steps across the lateral position where they are equal: the
-  // single-point contact (epsilon = 0) jumps there, by more than 1 kN in Q; the blend over
-  // epsilon = 1 um passes between the patches in steps of a few newtons. The table and the
-  // online search agree on the blend.
+  // flange side). A sweep in 0.5 um steps across the lateral position where they are equal:
+  // the single-point contact (epsilon = 0) jumps there, by more than 1 kN; the blend over the
+  // default epsilon passes between the patches in steps below 5 % of that jump. The table and
+  // the online search agree on the blend.
   Fixture& f = fixture();
   WheelRailContactSettings single_settings, online_settings;
   single_settings.branch_blend_gap_m = 0.0;
@@ -245,8 +245,8 @@ TEST(WheelRailContact, TwoNearlyEqualGapMinimaAreBlendedContinuously) {
   double largest_single_step = 0.0, largest_blended_step = 0.0, largest_weight = 0.0;
   double largest_table_error = 0.0;
   WheelContact previous_single, previous_blended;
-  for (int i = 0; i <= 800; ++i) {
-    const WheelRailContactModel::WheelKinematics k = pressedAt(*f.geometry, i * 1e-6);
+  for (int i = 0; i <= 1600; ++i) {
+    const WheelRailContactModel::WheelKinematics k = pressedAt(*f.geometry, i * 0.5e-6);
     const WheelContact a = blended.wheelContact(WheelSide::kLeft, k, 0.0, 0.0);
     const WheelContact s = single.wheelContact(WheelSide::kLeft, k, 0.0, 0.0);
     const WheelContact o = online.wheelContact(WheelSide::kLeft, k, 0.0, 0.0);
@@ -269,7 +269,7 @@ TEST(WheelRailContact, TwoNearlyEqualGapMinimaAreBlendedContinuously) {
   RecordProperty("largest_table_error_N", std::to_string(largest_table_error));
   EXPECT_GT(largest_weight, 0.4);  // the sweep crosses the equal-gap position
   EXPECT_GT(largest_single_step, 1000.0);
-  EXPECT_LT(largest_blended_step, 100.0);
+  EXPECT_LT(largest_blended_step, 0.05 * largest_single_step);
   EXPECT_LT(largest_table_error, 10.0);
 }
 

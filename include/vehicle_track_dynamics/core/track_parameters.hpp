@@ -51,7 +51,7 @@ struct TrackParameters {
   double friction_coefficient = 0.35;    ///< wheel-rail
   /// epsilon: gap difference (m) over which the contact passes between two nearly equal gap
   /// minima (docs/MODEL.md, "Two nearly equal gap minima"); 0 is the paper's single point.
-  double contact_branch_blend_gap_m = 1e-6;
+  double contact_branch_blend_gap_m = 0.5e-6;
   int modes_per_direction = 100;  ///< K, rail modes per bending/torsion direction
   int sleepers_in_window = 100;   ///< N_s, sleepers under the moving track window
 };

@@ -33,7 +33,7 @@ struct WheelRailContactSettings {
   bool use_table = true;  ///< tabulated geometry (verified against the online search)
   /// epsilon (m): where the gap has two nearly equal minima, the second's forces get the weight
   /// 1 / (1 + exp((g_2 - g_1) / epsilon)) and the first's the rest; 0 keeps the lowest only.
-  double branch_blend_gap_m = 1e-6;
+  double branch_blend_gap_m = 0.5e-6;
 };
 
 /// The contact settings a track file gives: friction, Poisson's ratio and epsilon.
