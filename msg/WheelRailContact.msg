@@ -9,6 +9,7 @@ float64 lateral_force_n      # Q: lateral force on the wheel, + left (N)
 float64 vertical_force_n     # P: vertical force on the wheel, + up (the rail pushes the wheel up) (N)
 float64 longitudinal_force_n # force on the wheel along x (N)
 float64 normal_force_n       # Hertz normal force, >= 0 (N)
+float64 second_patch_weight  # share of the forces from a nearly equal second gap minimum, 0..0.5 (1; docs/MODEL.md 5.9); the geometry below is the dominant patch's
 float64 creep_force_longitudinal_n  # tangential creep force along the contact x axis, on the wheel (N)
 float64 creep_force_lateral_n       # tangential creep force along the contact lateral axis, on the wheel (N)
 float64 spin_moment_nm       # creep moment about the contact normal, on the wheel (N m)

@@ -91,6 +91,7 @@ void toMessage(const Simulation& simulation, const SimulationState& state,
     out.vertical_force_n = c.vertical_force_n();
     out.longitudinal_force_n = c.force_on_wheel_n.x();
     out.normal_force_n = c.normal_force_n;
+    out.second_patch_weight = c.second_patch_weight;
     out.creep_force_longitudinal_n = c.creep_forces.longitudinal_n;
     out.creep_force_lateral_n = c.creep_forces.lateral_n;
     out.spin_moment_nm = c.creep_forces.spin_moment_nm;
