@@ -111,14 +111,18 @@ TEST(Simulation, SymmetricInputGivesSymmetricResponse) {
   EXPECT_GT(std::abs(state.vehicle.x(vehicle_dof::index(kCarBody, vehicle_dof::kVertical))), 1e-5);
 }
 
-TEST(Simulation, ThreeCouplingMethodsAgreeAndDirectEvaluatesOncePerStep) {
-  // The profile scenario with the paper's criterion, 0.3 s. Acceptance: max |dQ|, |dP| between
-  // the methods <= 0.1 % of the static wheel load at every step (measured: about 0.4 N).
+class ThreeCouplingMethods : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ThreeCouplingMethods, AgreeAndDirectEvaluatesOncePerStep) {
+  // A paper scenario with the paper's criterion, 0.3 s. Acceptance: max |dQ|, |dP| between the
+  // methods <= 0.1 % of the static wheel load at every step. The alignment case crosses the
+  // transition between the two nearly equal gap minima (0.20-0.235 s), where the single contact
+  // point chattered and the methods differed by kilonewtons (docs/MODEL.md 5.9).
   const std::vector<std::string> common = {"duration_s=0.3", "solver.criterion=paper"};
   auto with = [&](const char* method) {
     std::vector<std::string> overrides = common;
     overrides.push_back(std::string("solver.method=") + method);
-    return run("paper_periodic_profile_short", overrides);
+    return run(GetParam(), overrides);
   };
   const History direct = with("direct");
   const History conventional = with("conventional");
@@ -133,9 +137,16 @@ TEST(Simulation, ThreeCouplingMethodsAgreeAndDirectEvaluatesOncePerStep) {
   EXPECT_LE(static_cast<double>(wlse.evaluations), 0.75 * conventional.evaluations)
       << "wlse " << wlse.evaluations << " conventional " << conventional.evaluations;
   EXPECT_GT(conventional.evaluations, steps);  // the iteration did iterate
+  RecordProperty("max_difference_N", std::to_string(std::max({maxDifference(direct, conventional),
+                                                              maxDifference(direct, wlse),
+                                                              maxDifference(conventional, wlse)})));
   RecordProperty("evaluations_conventional", std::to_string(conventional.evaluations));
   RecordProperty("evaluations_wlse", std::to_string(wlse.evaluations));
 }
+
+INSTANTIATE_TEST_SUITE_P(PaperScenarios, ThreeCouplingMethods,
+                         ::testing::Values("paper_periodic_profile_short",
+                                           "paper_periodic_alignment_short"));
 
 TEST(Simulation, NewmarkAgreesWithZhaiAtThePapersStep) {
   const std::vector<std::string> common = {"duration_s=0.2", "solver.method=wlse"};
