@@ -26,6 +26,6 @@ solver:
   max_iterations: 200
   predictor:
     order: 3
-    forgetting_factor: 0.99
+    forgetting_factor: 0.999  # the paper: "usually 0.99"; 0.999 by the study of docs/MODEL.md 7.1
 output:
   rate_hz: 1000
