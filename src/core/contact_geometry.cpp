@@ -87,6 +87,7 @@ WheelRailGeometry::PoseTrig WheelRailGeometry::PoseTrig::of(const WheelsetPose& 
 struct WheelRailGeometry::Axle {
   Eigen::Vector3d axle, down, forward, centre;
   double rail_cos, rail_sin;
+  double locus_n2;  // down_x^2 + forward_x^2, the same for every point of the locus
   Axle(const WheelsetPose& pose, double nominal_radius, const RailPose& rail)
       : Axle(pose, nominal_radius, rail, PoseTrig::of(pose)) {}
   Axle(const WheelsetPose& pose, double nominal_radius, const RailPose& rail, const PoseTrig& t)
@@ -96,6 +97,7 @@ struct WheelRailGeometry::Axle {
     down = {-sy * sr, cy * sr, -cr};
     forward = {cy, sy, 0.0};
     centre = {0.0, pose.lateral_m, nominal_radius + pose.vertical_m};
+    locus_n2 = down.x() * down.x() + forward.x() * forward.x();
   }
 };
 
@@ -184,21 +186,32 @@ WheelRailGeometry::WheelRailGeometry(Profile wheel, Profile rail,
   }
 }
 
-double WheelRailGeometry::railHeightAt(double y_abs, const Axle& axle, const RailPose& rail,
-                                       double* s_out, ProfileSample* head_out) const {
+bool WheelRailGeometry::railCoordinateAt(double y_abs, const Axle& axle, const RailPose& rail,
+                                         double& s) const {
   const double cy = twist_centre_y_m_ + rail.lateral_m;
-  const double cz = twist_centre_z_m_ + rail.vertical_m;
   const double cr = axle.rail_cos, sr = axle.rail_sin;
   // Absolute Y = cy - s cos(phi) - h(s) sin(phi); solve for s by fixed-point iteration. The
   // contraction factor is slope * sin(phi), below 1e-3, so one step from h at the crown leaves
   // an error below 1e-9 m.
-  double s = (cy - y_abs - canted_rail_->height(cy - y_abs) * sr) / cr;
-  if (s < canted_rail_->minY() || s > canted_rail_->maxY())
-    return -kInfinity;  // no rail: no contact
-  if (s_out != nullptr) *s_out = s;
-  const ProfileSample head = canted_rail_->sample(s);
-  if (head_out != nullptr) *head_out = head;
-  return cz - s * sr + head.height_m * cr;
+  s = (cy - y_abs - canted_rail_->height(cy - y_abs) * sr) / cr;
+  return !(s < canted_rail_->minY() || s > canted_rail_->maxY());  // else no rail: no contact
+}
+
+double WheelRailGeometry::railHeightAt(double y_abs, const Axle& axle, const RailPose& rail) const {
+  double s;
+  if (!railCoordinateAt(y_abs, axle, rail, s)) return -kInfinity;
+  return twist_centre_z_m_ + rail.vertical_m - s * axle.rail_sin +
+         canted_rail_->height(s) * axle.rail_cos;
+}
+
+double WheelRailGeometry::railHeightAt(double y_abs, const Axle& axle, const RailPose& rail,
+                                       double& s_out, ProfileSample& head_out) const {
+  double s;
+  if (!railCoordinateAt(y_abs, axle, rail, s)) return -kInfinity;
+  s_out = s;
+  head_out = canted_rail_->sample(s);
+  return twist_centre_z_m_ + rail.vertical_m - s * axle.rail_sin +
+         head_out.height_m * axle.rail_cos;
 }
 
 ContactGeometry WheelRailGeometry::solve(WheelSide side, const WheelsetPose& wheelset,
@@ -215,43 +228,75 @@ ContactBranches WheelRailGeometry::solveBranches(WheelSide side, const WheelsetP
   return result;
 }
 
-Eigen::Vector3d WheelRailGeometry::locusPoint(double u, const Axle& axle,
-                                              ProfileSample& wheel_sample,
-                                              Eigen::Vector3d& radial) const {
-  wheel_sample = wheel_.sample(u);
-  const double b = taping_line_offset_m_ - u;
-  const double dr_db = -wheel_sample.slope;
-  // Eq. (19): on the circle at axial position b, the point whose surface normal
-  // (radial - dr/db axle) has no longitudinal component: radial_x = dr/db axle_x.
-  const double a = axle.down.x(), f = axle.forward.x(), target = dr_db * axle.axle.x();
-  // Root of a cos(theta) + f sin(theta) = target near theta = 0 (the lowest point): with
-  // n2 = a^2 + f^2 and w = sqrt(n2 - target^2), cos = (a t + f w)/n2, sin = (f t - a w)/n2.
-  const double n2 = a * a + f * f;
+namespace {
+
+// Eq. (19): on the circle at axial position b, the point whose surface normal
+// (radial - dr/db axle) has no longitudinal component: radial_x = dr/db axle_x. Root of
+// a cos(theta) + f sin(theta) = target near theta = 0 (the lowest point), with a = down_x,
+// f = forward_x, n2 = a^2 + f^2 and w = sqrt(n2 - target^2): cos = (a t + f w)/n2,
+// sin = (f t - a w)/n2; radial = cos down + sin forward.
+struct LocusAngle {
+  double cos, sin;
+};
+
+LocusAngle locusAngle(double a, double f, double axle_x, double n2, double wheel_slope) {
+  const double dr_db = -wheel_slope;
+  const double target = dr_db * axle_x;
   const double w = std::sqrt(std::max(0.0, n2 - target * target));
-  radial = ((a * target + f * w) / n2) * axle.down + ((f * target - a * w) / n2) * axle.forward;
+  return {(a * target + f * w) / n2, (f * target - a * w) / n2};
+}
+
+}  // namespace
+
+Eigen::Vector3d WheelRailGeometry::locusPoint(double u, const Axle& axle,
+                                              const ProfileSample& wheel_sample,
+                                              Eigen::Vector3d& radial) const {
+  const double b = taping_line_offset_m_ - u;
+  const LocusAngle angle =
+      locusAngle(axle.down.x(), axle.forward.x(), axle.axle.x(), axle.locus_n2, wheel_sample.slope);
+  radial = angle.cos * axle.down + angle.sin * axle.forward;
   return axle.centre + b * axle.axle +
          (settings_.nominal_wheel_radius_m + wheel_sample.height_m) * radial;
 }
 
-double WheelRailGeometry::gapAt(double u, const Axle& axle, const RailPose& rail) const {
-  ProfileSample sample;
-  Eigen::Vector3d radial;
-  const Eigen::Vector3d p = locusPoint(u, axle, sample, radial);
-  return p.z() - railHeightAt(p.y(), axle, rail, nullptr);
+void WheelRailGeometry::locusPointYZ(double u, const Axle& axle, const ProfileSample& wheel_sample,
+                                     double& y, double& z) const {
+  // locusPoint() component by component, in its order of operations (the same bits).
+  const double b = taping_line_offset_m_ - u;
+  const LocusAngle angle =
+      locusAngle(axle.down.x(), axle.forward.x(), axle.axle.x(), axle.locus_n2, wheel_sample.slope);
+  const double r = settings_.nominal_wheel_radius_m + wheel_sample.height_m;
+  y = axle.centre.y() + b * axle.axle.y() +
+      r * (angle.cos * axle.down.y() + angle.sin * axle.forward.y());
+  z = axle.centre.z() + b * axle.axle.z() +
+      r * (angle.cos * axle.down.z() + angle.sin * axle.forward.z());
 }
 
-double WheelRailGeometry::newtonRefine(double u, const Axle& axle, const RailPose& rail) const {
+double WheelRailGeometry::gapAt(double u, const Axle& axle, const RailPose& rail,
+                                const ProfileSample& wheel_at_u) const {
+  double y, z;
+  locusPointYZ(u, axle, wheel_at_u, y, z);
+  return z - railHeightAt(y, axle, rail);
+}
+
+double WheelRailGeometry::gapAt(double u, const Axle& axle, const RailPose& rail) const {
+  return gapAt(u, axle, rail, wheel_.sample(u));
+}
+
+double WheelRailGeometry::newtonRefine(double u, const Axle& axle, const RailPose& rail,
+                                       const ProfileSample* wheel_at_u) const {
   // Newton on dg/du = 0 with g(u) = P_z(u) - Z_rail(P_y(u)), derivatives from the profile
   // splines: P'(u) = -axle + z_w' down, P'' = z_w'' down (the locus at zero yaw), and the rail's
   // Z'(Y), Z''(Y) from its parametric form Y(s), Z(s). Two steps from the interpolated point.
   const double cr = axle.rail_cos, sr = axle.rail_sin;
   for (int iteration = 0; iteration < 2; ++iteration) {
-    ProfileSample wheel;
-    Eigen::Vector3d radial;
-    const Eigen::Vector3d p = locusPoint(u, axle, wheel, radial);
+    const ProfileSample wheel =
+        iteration == 0 && wheel_at_u != nullptr ? *wheel_at_u : wheel_.sample(u);
+    double y, z;
+    locusPointYZ(u, axle, wheel, y, z);
     double s = 0.0;
     ProfileSample head;
-    if (!std::isfinite(railHeightAt(p.y(), axle, rail, &s, &head))) return u;
+    if (!std::isfinite(railHeightAt(y, axle, rail, s, head))) return u;
     const double dy_ds = -cr - head.slope * sr;
     const double rail_slope = (-sr + head.slope * cr) / dy_ds;
     const double rail_curvature = -head.second_derivative / (dy_ds * dy_ds * dy_ds);
@@ -288,15 +333,15 @@ double WheelRailGeometry::refine(double lo, double hi, double tolerance, const A
   return g1 < g2 ? x1 : x2;
 }
 
-ContactGeometry WheelRailGeometry::evaluateLeft(double u, const Axle& axle,
-                                                const RailPose& rail) const {
-  ContactGeometry result;
-  ProfileSample wheel_sample;
+void WheelRailGeometry::evaluateLeft(double u, const Axle& axle, const RailPose& rail,
+                                     const ProfileSample* wheel_at_u,
+                                     ContactGeometry& result) const {
+  const ProfileSample wheel_sample = wheel_at_u != nullptr ? *wheel_at_u : wheel_.sample(u);
   Eigen::Vector3d radial;
   const Eigen::Vector3d p = locusPoint(u, axle, wheel_sample, radial);
   double s = 0.0;
   ProfileSample head;
-  const double rail_z = railHeightAt(p.y(), axle, rail, &s, &head);
+  const double rail_z = railHeightAt(p.y(), axle, rail, s, head);
   if (!std::isfinite(rail_z)) head = canted_rail_->sample(s);  // off the rail: s = 0, as before
   result.vertical_gap_m = p.z() - rail_z;
   result.wheel_point_m = p;
@@ -315,7 +360,7 @@ ContactGeometry WheelRailGeometry::evaluateLeft(double u, const Axle& axle,
   result.wheel_profile_slope = wheel_sample.slope;
   result.wheel_lateral_curvature_per_m = wheel_sample.crownCurvature();
   result.rail_lateral_curvature_per_m = head.crownCurvature();
-  return result;
+  result.from_table = false;
 }
 
 ContactBranches WheelRailGeometry::solveLeftBranches(const WheelsetPose& wheelset,
@@ -346,7 +391,7 @@ ContactBranches WheelRailGeometry::solveLeftBranches(const WheelsetPose& wheelse
   };
   ContactBranches result;
   const double first_u = refineAround(best);
-  result.branch[0] = evaluateLeft(first_u, axle, rail);
+  evaluateLeft(first_u, axle, rail, nullptr, result.branch[0]);
   result.count = 1;
   // The second branch: the lowest other interior local minimum of the samples, refined, at
   // least kJumpThreshold along the wheel from the first and within the window above it. The
@@ -374,7 +419,7 @@ ContactBranches WheelRailGeometry::solveLeftBranches(const WheelsetPose& wheelse
     }
   }
   if (second) {
-    result.branch[1] = evaluateLeft(second_u, axle, rail);
+    evaluateLeft(second_u, axle, rail, nullptr, result.branch[1]);
     result.count = 2;
   }
   return result;
@@ -460,17 +505,27 @@ ContactBranches WheelRailGeometry::lookupBranches(WheelSide side, const Wheelset
   ContactBranches result;
   std::array<double, 2> chosen_u = {interpolated, 0.0};
   bool unchecked = false;  // u is a sole branch's candidate whose gap was not compared
+  // The wheel's sample at chosen_u[k] where the choice took one, for evaluateLeft to reuse.
+  std::array<ProfileSample, 2> chosen_sample;
+  std::array<bool, 2> sampled = {false, false};
   // The table is built without yaw. On the flange, where a micrometre along the profile is
   // several micrometres of height, yaw's shift of the contact is corrected by one parabolic
   // step of the gap around the interpolated point.
-  const auto correctForYaw = [&](double& u) {
-    if (wheelset.yaw_rad != 0.0 && std::abs(wheel_.sample(u).slope) > kFlangeSlope) {
+  const auto correctForYaw = [&](double& u, int k) {
+    if (wheelset.yaw_rad == 0.0) return;
+    const ProfileSample at_u = wheel_.sample(u);
+    if (std::abs(at_u.slope) > kFlangeSlope) {
       const double h = kParabolaStep;
-      const double gm = gapAt(u - h, axle, rail), g0 = gapAt(u, axle, rail),
+      const double gm = gapAt(u - h, axle, rail), g0 = gapAt(u, axle, rail, at_u),
                    gp = gapAt(u + h, axle, rail);
       const double curvature = gm - 2 * g0 + gp;
-      if (curvature > 0.0) u += std::clamp(0.5 * h * (gm - gp) / curvature, -h, h);
+      if (curvature > 0.0) {
+        u += std::clamp(0.5 * h * (gm - gp) / curvature, -h, h);
+        return;
+      }
     }
+    chosen_sample[k] = at_u;
+    sampled[k] = true;
   };
   // Two branches at every corner, each moving slowly: each is interpolated like a single one,
   // the side nearer the field (lower u) with its kind and the other with its own.
@@ -486,26 +541,30 @@ ContactBranches WheelRailGeometry::lookupBranches(WheelSide side, const Wheelset
   };
   // A branch whose corners spread is refined like a steep single branch on the tread (Newton
   // from the interpolated point); a steep branch on the flange root needs the scan below.
-  const auto branchAt = [&](const std::array<double, 4>& v, double& u) {
+  const auto branchAt = [&](const std::array<double, 4>& v, int k) {
+    double& u = chosen_u[k];
     const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
     u = bilinear(v);
     if (*hi - *lo < kSteepSpread) {
-      correctForYaw(u);
+      correctForYaw(u, k);
       return true;
     }
-    if (std::abs(wheel_.sample(u).slope) >= kFlangeSlope) return false;
-    u = newtonRefine(u, axle, rail);
+    const ProfileSample at_u = wheel_.sample(u);
+    if (std::abs(at_u.slope) >= kFlangeSlope) return false;
+    u = newtonRefine(u, axle, rail, &at_u);
     return true;
   };
   if (two_smooth) {
     two_smooth = *std::min_element(flange_side.begin(), flange_side.end()) -
                          *std::max_element(field_side.begin(), field_side.end()) >=
                      kJumpThreshold &&
-                 branchAt(field_side, chosen_u[0]) && branchAt(flange_side, chosen_u[1]);
+                 branchAt(field_side, 0) && branchAt(flange_side, 1);
   }
+  // A failed pair falls through to the branch search below, which chooses u afresh.
+  if (!two_smooth) sampled = {false, false};
   if (count == 4 && *high - *low < kSteepSpread) {
     result.count = 1;
-    correctForYaw(chosen_u[0]);
+    correctForYaw(chosen_u[0], 0);
   } else if (two_smooth) {
     result.count = 2;
   } else {
@@ -600,9 +659,9 @@ ContactBranches WheelRailGeometry::lookupBranches(WheelSide side, const Wheelset
   // there, so its error is second order in the interpolation error of u.
   for (int k = 0; k < result.count; ++k) {
     ContactGeometry& g = result.branch[k];
-    g = evaluateLeft(chosen_u[k], axle, rail);
+    evaluateLeft(chosen_u[k], axle, rail, sampled[k] ? &chosen_sample[k] : nullptr, g);
     if (k == 0 && unchecked && !(g.vertical_gap_m < kInfinity))
-      g = evaluateLeft(fallback_u, axle, rail);
+      evaluateLeft(fallback_u, axle, rail, nullptr, g);
     if (!std::isfinite(g.vertical_gap_m)) return solveBranches(side, wheelset_in, rail_in);
     g.from_table = true;
   }

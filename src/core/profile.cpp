@@ -162,6 +162,21 @@ void Profile::buildSpline() {
     rhs[i] -= factor * rhs[i - 1];
   }
   for (int i = m - 2; i >= 1; --i) second_[i] = (rhs[i] - upper[i] * second_[i + 1]) / diagonal[i];
+  intervals_.resize(m - 1);
+  for (int i = 0; i + 1 < m; ++i) {
+    const int k = first_ + i;
+    const double h = y_[k + 1] - y_[k];
+    intervals_[i] = {y_[k],
+                     y_[k + 1],
+                     h,
+                     z_[k],
+                     z_[k + 1],
+                     second_[i],
+                     second_[i + 1],
+                     (z_[k + 1] - z_[k]) / h,
+                     h / 6.0,
+                     h * h / 6.0};
+  }
   // Bins four times finer than the average node spacing: the search then advances by a step or
   // two from the bin's first interval.
   const int bins = 4 * (last_ - first_);
@@ -171,27 +186,10 @@ void Profile::buildSpline() {
   for (int b = 0; b <= bins; ++b) {
     const double start = y_[first_] + b / bin_inverse_width_;
     while (k + 1 < last_ && y_[k + 1] <= start) ++k;
-    bin_interval_[b] = k;
+    bin_interval_[b] = k - first_;
   }
-}
-
-ProfileSample Profile::sample(double y_m) const {
-  const double y = std::clamp(y_m, y_[first_], y_[last_]);
-  const int bin = std::min(static_cast<int>((y - y_[first_]) * bin_inverse_width_),
-                           static_cast<int>(bin_interval_.size()) - 1);
-  int k = bin_interval_[bin];
-  while (k + 1 < last_ && y_[k + 1] <= y) ++k;
-  const int i = k - first_;
-  const double h = y_[k + 1] - y_[k];
-  const double t = (y - y_[k]) / h;
-  const double m0 = second_[i], m1 = second_[i + 1];
-  ProfileSample s;
-  s.height_m = (1 - t) * z_[k] + t * z_[k + 1] +
-               h * h / 6.0 * (((1 - t) * (1 - t) * (1 - t) - (1 - t)) * m0 + (t * t * t - t) * m1);
-  s.slope =
-      (z_[k + 1] - z_[k]) / h + h / 6.0 * ((1 - 3 * (1 - t) * (1 - t)) * m0 + (3 * t * t - 1) * m1);
-  s.second_derivative = (1 - t) * m0 + t * m1;
-  return s;
+  last_bin_ = bins;
+  last_interval_ = m - 2;
 }
 
 double Profile::lastCrossing(double z_m) const {

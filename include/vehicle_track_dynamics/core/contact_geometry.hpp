@@ -156,19 +156,37 @@ class WheelRailGeometry {
   struct Table;
   ContactBranches solveLeftBranches(const WheelsetPose& wheelset, const RailPose& rail) const;
   struct Axle;  // axle direction and wheelset centre of one pose
-  ContactGeometry evaluateLeft(double u, const Axle& axle, const RailPose& rail) const;
-  Eigen::Vector3d locusPoint(double u, const Axle& axle, ProfileSample& wheel_sample,
-                             Eigen::Vector3d& radial) const;
-  double gapAt(double u, const Axle& axle, const RailPose& rail) const;
-  /// Newton refinement of the contact coordinate from a close start (two steps).
-  double newtonRefine(double u, const Axle& axle, const RailPose& rail) const;
+  /// The geometry at wheel coordinate u, written into `result` (every field; no temporary);
+  /// `wheel_at_u`, if given, is the wheel's sample at u.
+  void evaluateLeft(double u, const Axle& axle, const RailPose& rail,
+                    const ProfileSample* wheel_at_u, ContactGeometry& result) const;
+  // The helpers of the search below are inline (defined in contact_geometry.cpp, the only user):
+  // called hundreds of times per wheel, they would otherwise be calls through the PLT.
+  /// The contact locus point at u, and its radial direction, from the wheel's sample at u.
+  inline Eigen::Vector3d locusPoint(double u, const Axle& axle, const ProfileSample& wheel_sample,
+                                    Eigen::Vector3d& radial) const;
+  /// The locus point's lateral and vertical coordinates alone (all a gap needs).
+  inline void locusPointYZ(double u, const Axle& axle, const ProfileSample& wheel_sample, double& y,
+                           double& z) const;
+  inline double gapAt(double u, const Axle& axle, const RailPose& rail) const;
+  inline double gapAt(double u, const Axle& axle, const RailPose& rail,
+                      const ProfileSample& wheel_at_u) const;
+  /// Newton refinement of the contact coordinate from a close start (two steps); `wheel_at_u`,
+  /// if given, is the wheel's sample at the start.
+  double newtonRefine(double u, const Axle& axle, const RailPose& rail,
+                      const ProfileSample* wheel_at_u = nullptr) const;
   /// Golden-section minimum of the gap over [lo, hi] to `tolerance`.
   double refine(double lo, double hi, double tolerance, const Axle& axle,
                 const RailPose& rail) const;
+  /// Canted-profile coordinate s of the rail under absolute Y; false off the rail.
+  inline bool railCoordinateAt(double y_abs, const Axle& axle, const RailPose& rail,
+                               double& s) const;
   /// Rail height under absolute Y (-inf off the rail); the rail's roll trig comes from `axle`.
-  /// Optionally the canted-profile coordinate s and the rail profile's sample there.
-  double railHeightAt(double y_abs, const Axle& axle, const RailPose& rail, double* s_out,
-                      ProfileSample* head_out = nullptr) const;
+  inline double railHeightAt(double y_abs, const Axle& axle, const RailPose& rail) const;
+  /// The same with the canted-profile coordinate s and the rail profile's sample there (both
+  /// left unchanged off the rail).
+  inline double railHeightAt(double y_abs, const Axle& axle, const RailPose& rail, double& s_out,
+                             ProfileSample& head_out) const;
 
   WheelRailPairSettings settings_;
   Profile wheel_;
