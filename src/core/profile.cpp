@@ -23,7 +23,10 @@ Coverage requiredCoverage(ProfileKind kind) {
 }  // namespace
 
 double ProfileSample::crownCurvature() const {
-  return -second_derivative / std::pow(1.0 + slope * slope, 1.5);
+  // q^1.5 as q sqrt(q): a few instructions instead of a pow call (two per evaluated contact);
+  // it can differ from pow in the last bit.
+  const double q = 1.0 + slope * slope;
+  return -second_derivative / (q * std::sqrt(q));
 }
 
 Profile Profile::load(const std::string& path, ProfileKind expected) {
