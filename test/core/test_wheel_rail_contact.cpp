@@ -146,6 +146,28 @@ TEST(WheelRailContact, StaticStateCarriesTheStaticLoads) {
   }
 }
 
+TEST(WheelRailContact, BlendedReferenceCarriesTheStaticLoads) {
+  // With epsilon = 2 um the centred flange-side minimum (8.1 um above the tread one) takes a
+  // few per cent of the forces, so the static reference must solve for the penetration at which
+  // both patches together carry the static load; a single patch's penetration would leave
+  // w (N1 c1 - N2 c2), 174 N, uncarried.
+  Fixture& f = fixture();
+  WheelRailContactSettings settings;
+  settings.branch_blend_gap_m = 2e-6;
+  WheelRailContactModel model(f.vehicle, f.track, *f.geometry, settings);
+  model.setReference(f.vehicle_state, f.track_state, f.shapes, f.irregularity);
+  WheelContactSet contacts;
+  VehicleVector force;
+  std::array<RailLoad, kWheels> loads;
+  model.evaluate(f.vehicle_state, f.track_state, 0.0, 100 / 3.6, f.shapes, f.irregularity, contacts,
+                 force, loads);
+  const double expected = f.vehicle.staticWheelLoads()[0].left_n;
+  for (int wheel = 0; wheel < kWheels; ++wheel) {
+    EXPECT_GT(contacts[wheel].second_patch_weight, 0.01) << wheel;
+    EXPECT_NEAR(contacts[wheel].normal_force_on_wheel_n.z(), expected, 1e-6 * expected) << wheel;
+  }
+}
+
 TEST(WheelRailContact, LiftOffGivesZeroForces) {
   Fixture& f = fixture();
   VehicleState lifted = f.vehicle_state;
