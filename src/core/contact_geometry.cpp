@@ -222,8 +222,9 @@ ContactGeometry WheelRailGeometry::solve(WheelSide side, const WheelsetPose& whe
 ContactBranches WheelRailGeometry::solveBranches(WheelSide side, const WheelsetPose& wheelset,
                                                  const RailPose& rail) const {
   if (!finite(wheelset, rail)) return noContactBranches();
-  if (side == WheelSide::kLeft) return solveLeftBranches(wheelset, rail);
-  ContactBranches result = solveLeftBranches(mirrored(wheelset), mirrored(rail));
+  const double window = settings_.second_branch_window_m;
+  if (side == WheelSide::kLeft) return solveLeftBranches(wheelset, rail, window);
+  ContactBranches result = solveLeftBranches(mirrored(wheelset), mirrored(rail), window);
   mirror(result);
   return result;
 }
@@ -364,7 +365,7 @@ void WheelRailGeometry::evaluateLeft(double u, const Axle& axle, const RailPose&
 }
 
 ContactBranches WheelRailGeometry::solveLeftBranches(const WheelsetPose& wheelset,
-                                                     const RailPose& rail) const {
+                                                     const RailPose& rail, double window) const {
   const Axle axle(wheelset, settings_.nominal_wheel_radius_m, rail);
   // Coarse sampling of the locus (Eq. 21), then golden-section refinement around the best
   // sample: the interpolation between profile points of step 4.
@@ -399,7 +400,6 @@ ContactBranches WheelRailGeometry::solveLeftBranches(const WheelsetPose& wheelse
   // parabola through three samples comes within the window (plus a margin for the parabola's
   // error) are refined.
   const double first_gap = result.branch[0].vertical_gap_m;
-  const double window = settings_.second_branch_window_m;
   double second_u = 0.0, second_gap = first_gap + window;
   bool second = false;
   for (int i = 1; i < samples; ++i) {
@@ -442,7 +442,8 @@ void WheelRailGeometry::tabulate(double lateral_range_m, double lateral_step_m,
       WheelsetPose pose;
       pose.lateral_m = table->lateral_min + i * lateral_step_m;
       pose.roll_rad = table->roll_min + j * roll_step_rad;
-      const ContactBranches branches = solveLeftBranches(pose, RailPose{});
+      const ContactBranches branches =
+          solveLeftBranches(pose, RailPose{}, settings_.second_branch_table_window_m);
       table->contact_u[table->node(i, j)] = branches.branch[0].wheel_profile_y_m;
       if (branches.count == 2)
         table->second_u[table->node(i, j)] = branches.branch[1].wheel_profile_y_m;
@@ -657,6 +658,18 @@ ContactBranches WheelRailGeometry::lookupBranches(WheelSide side, const Wheelset
   }
   // Evaluate the geometry exactly at the interpolated contact coordinate: the gap is stationary
   // there, so its error is second order in the interpolation error of u.
+  if (two_smooth) {
+    // Order the interpolated pair by gap (the same gap evaluateLeft computes); the upper one is
+    // evaluated in full only within the window.
+    const double field_gap = gapAt(chosen_u[0], axle, rail);
+    const double flange_gap = gapAt(chosen_u[1], axle, rail);
+    if (flange_gap < field_gap) {
+      std::swap(chosen_u[0], chosen_u[1]);
+      std::swap(chosen_sample[0], chosen_sample[1]);
+      std::swap(sampled[0], sampled[1]);
+    }
+    if (!(std::abs(flange_gap - field_gap) <= settings_.second_branch_window_m)) result.count = 1;
+  }
   for (int k = 0; k < result.count; ++k) {
     ContactGeometry& g = result.branch[k];
     evaluateLeft(chosen_u[k], axle, rail, sampled[k] ? &chosen_sample[k] : nullptr, g);
@@ -664,16 +677,6 @@ ContactBranches WheelRailGeometry::lookupBranches(WheelSide side, const Wheelset
       evaluateLeft(fallback_u, axle, rail, nullptr, g);
     if (!std::isfinite(g.vertical_gap_m)) return solveBranches(side, wheelset_in, rail_in);
     g.from_table = true;
-  }
-  if (two_smooth) {
-    // Order the interpolated pair by gap; the upper one counts only within the window.
-    if (result.branch[1].vertical_gap_m < result.branch[0].vertical_gap_m) {
-      std::swap(result.branch[0], result.branch[1]);
-    }
-    if (result.branch[1].vertical_gap_m - result.branch[0].vertical_gap_m >
-        settings_.second_branch_window_m) {
-      result.count = 1;
-    }
   }
   if (right) mirror(result);
   return result;

@@ -11,7 +11,7 @@ namespace {
 
 // Gap differences beyond kBlendCutoff epsilon give the second patch a weight below 1e-6, which
 // is dropped (a step of at most 1e-6 of the two patches' force difference, millinewtons); the
-// geometry's window is at least 2 kBlendCutoff epsilon.
+// geometry reports second minima up to there.
 constexpr double kBlendCutoff = 14.0;
 
 }  // namespace
@@ -23,10 +23,11 @@ WheelRailPairSettings wheelRailPairSettings(const VehicleParameters& vehicle,
   settings.gauge_m = track.gauge_m;
   settings.rail_inclination = track.rail_inclination;
   settings.rail_twist_centre_depth_m = track.rail.head_above_twist_centre_m;
-  // The geometry reports second minima far enough above the first that their blend weight,
-  // exp(-window / epsilon), is nil where they stop being reported.
-  settings.second_branch_window_m = std::max(settings.second_branch_window_m,
-                                             2.0 * kBlendCutoff * track.contact_branch_blend_gap_m);
+  // The geometry reports a second minimum where its blend weight counts (within kBlendCutoff
+  // epsilon), and its table keeps the usual margin beyond that.
+  settings.second_branch_window_m = kBlendCutoff * track.contact_branch_blend_gap_m;
+  settings.second_branch_table_window_m =
+      std::max(settings.second_branch_table_window_m, 2.0 * settings.second_branch_window_m);
   return settings;
 }
 

@@ -38,6 +38,9 @@ struct WheelRailPairSettings {
   /// A second local minimum of the gap, at least 3 mm along the wheel from the lowest one, is
   /// reported when its gap exceeds the lowest by at most this (m).
   double second_branch_window_m = 50e-6;
+  /// The table stores a node's second minimum within this (m, at least the window above): a
+  /// cell's second branch must be known at its corners wherever it can come within the window.
+  double second_branch_table_window_m = 50e-6;
 };
 
 /// Wheelset pose relative to the undisplaced track (m, rad).
@@ -154,7 +157,8 @@ class WheelRailGeometry {
   ContactBranches lookupBranches(WheelSide side, const WheelsetPose& wheelset, const RailPose& rail,
                                  const PoseTrig& trig) const;
   struct Table;
-  ContactBranches solveLeftBranches(const WheelsetPose& wheelset, const RailPose& rail) const;
+  ContactBranches solveLeftBranches(const WheelsetPose& wheelset, const RailPose& rail,
+                                    double window) const;
   struct Axle;  // axle direction and wheelset centre of one pose
   /// The geometry at wheel coordinate u, written into `result` (every field; no temporary);
   /// `wheel_at_u`, if given, is the wheel's sample at u.
