@@ -216,13 +216,18 @@ double WheelRailGeometry::railHeightAt(double y_abs, const Axle& axle, const Rai
 
 ContactGeometry WheelRailGeometry::solve(WheelSide side, const WheelsetPose& wheelset,
                                          const RailPose& rail) const {
-  return solveBranches(side, wheelset, rail).branch[0];
+  // The lowest minimum only: a negative window skips the search for a second one.
+  return solveBranches(side, wheelset, rail, -1.0).branch[0];
 }
 
 ContactBranches WheelRailGeometry::solveBranches(WheelSide side, const WheelsetPose& wheelset,
                                                  const RailPose& rail) const {
+  return solveBranches(side, wheelset, rail, settings_.second_branch_window_m);
+}
+
+ContactBranches WheelRailGeometry::solveBranches(WheelSide side, const WheelsetPose& wheelset,
+                                                 const RailPose& rail, double window) const {
   if (!finite(wheelset, rail)) return noContactBranches();
-  const double window = settings_.second_branch_window_m;
   if (side == WheelSide::kLeft) return solveLeftBranches(wheelset, rail, window);
   ContactBranches result = solveLeftBranches(mirrored(wheelset), mirrored(rail), window);
   mirror(result);
@@ -394,6 +399,7 @@ ContactBranches WheelRailGeometry::solveLeftBranches(const WheelsetPose& wheelse
   const double first_u = refineAround(best);
   evaluateLeft(first_u, axle, rail, nullptr, result.branch[0]);
   result.count = 1;
+  if (window < 0.0) return result;
   // The second branch: the lowest other interior local minimum of the samples, refined, at
   // least kJumpThreshold along the wheel from the first and within the window above it. The
   // measured profiles ripple, so the samples have many shallow minima: only those whose
@@ -499,8 +505,11 @@ ContactBranches WheelRailGeometry::lookupBranches(WheelSide side, const Wheelset
     if (!std::isnan(u)) corners[count++] = u;
   }
   const double wi = fi - i, wj = fj - j;
-  const double interpolated = (1 - wi) * (1 - wj) * firsts[0] + wi * (1 - wj) * firsts[1] +
-                              (1 - wi) * wj * firsts[2] + wi * wj * firsts[3];
+  const auto bilinear = [&](const std::array<double, 4>& v) {
+    return (1 - wi) * (1 - wj) * v[0] + wi * (1 - wj) * v[1] + (1 - wi) * wj * v[2] +
+           wi * wj * v[3];
+  };
+  const double interpolated = bilinear(firsts);
   const double fallback_u = *std::min_element(firsts.begin(), firsts.end());
   const auto [low, high] = std::minmax_element(firsts.begin(), firsts.end());
   ContactBranches result;
@@ -536,10 +545,6 @@ ContactBranches WheelRailGeometry::lookupBranches(WheelSide side, const Wheelset
     field_side[c] = std::min(corners[c], corners[c + 4]);
     flange_side[c] = std::max(corners[c], corners[c + 4]);
   }
-  const auto bilinear = [&](const std::array<double, 4>& v) {
-    return (1 - wi) * (1 - wj) * v[0] + wi * (1 - wj) * v[1] + (1 - wi) * wj * v[2] +
-           wi * wj * v[3];
-  };
   // A branch whose corners spread is refined like a steep single branch on the tread (Newton
   // from the interpolated point); a steep branch on the flange root needs the scan below.
   const auto branchAt = [&](const std::array<double, 4>& v, int k) {

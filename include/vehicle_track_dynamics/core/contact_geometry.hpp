@@ -157,6 +157,9 @@ class WheelRailGeometry {
   ContactBranches lookupBranches(WheelSide side, const WheelsetPose& wheelset, const RailPose& rail,
                                  const PoseTrig& trig) const;
   struct Table;
+  /// solveBranches() with the second branch's window given; a negative one finds none.
+  ContactBranches solveBranches(WheelSide side, const WheelsetPose& wheelset, const RailPose& rail,
+                                double window) const;
   ContactBranches solveLeftBranches(const WheelsetPose& wheelset, const RailPose& rail,
                                     double window) const;
   struct Axle;  // axle direction and wheelset centre of one pose
