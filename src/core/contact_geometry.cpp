@@ -318,25 +318,87 @@ double WheelRailGeometry::newtonRefine(double u, const Axle& axle, const RailPos
 
 double WheelRailGeometry::refine(double lo, double hi, double tolerance, const Axle& axle,
                                  const RailPose& rail) const {
-  const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
-  double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
-  double g1 = gapAt(x1, axle, rail), g2 = gapAt(x2, axle, rail);
-  while (hi - lo > tolerance) {
-    if (g1 < g2) {
-      hi = x2;
-      x2 = x1;
-      g2 = g1;
-      x1 = hi - golden * (hi - lo);
-      g1 = gapAt(x1, axle, rail);
+  // Brent's minimisation: parabolic steps through the three best points where they are
+  // trustworthy, golden-section steps otherwise. The gap is a smooth spline function along the
+  // wheel between the brackets, so it needs about a third of golden section's evaluations. It
+  // stops when the bracket around the best point is at most `tolerance` wide, as golden section
+  // did, so a minimum at the bracket's end is still seen within 2 tolerance of it.
+  constexpr double kGoldenFraction = 0.3819660112501051;  // (3 - sqrt(5)) / 2
+  const double step_floor = 0.25 * tolerance;
+  double x = lo + kGoldenFraction * (hi - lo);
+  double w = x, v = x;
+  double gx = gapAt(x, axle, rail);
+  double gw = gx, gv = gx;
+  double step = 0.0, previous_step = 0.0;
+  for (;;) {
+    const double middle = 0.5 * (lo + hi);
+    if (std::abs(x - middle) <= 2.0 * step_floor - 0.5 * (hi - lo)) break;
+    bool parabolic = false;
+    if (std::abs(previous_step) > step_floor) {
+      const double r = (x - w) * (gx - gv);
+      double q = (x - v) * (gx - gw);
+      double p = (x - v) * q - (x - w) * r;
+      q = 2.0 * (q - r);
+      if (q > 0.0) p = -p;
+      q = std::abs(q);
+      const double older_step = previous_step;
+      previous_step = step;
+      // Accept the parabola's vertex only inside the bracket and if the step shrinks fast
+      // enough; a NaN or infinite gap fails these comparisons and falls back to golden section.
+      if (std::abs(p) < std::abs(0.5 * q * older_step) && p > q * (lo - x) && p < q * (hi - x)) {
+        step = p / q;
+        const double at = x + step;
+        if (at - lo < 2.0 * step_floor || hi - at < 2.0 * step_floor)
+          step = x < middle ? step_floor : -step_floor;
+        parabolic = true;
+      }
+    }
+    if (!parabolic) {
+      previous_step = x < middle ? hi - x : lo - x;
+      step = kGoldenFraction * previous_step;
+    }
+    const double at =
+        std::abs(step) >= step_floor ? x + step : x + (step > 0.0 ? step_floor : -step_floor);
+    const double g = gapAt(at, axle, rail);
+    if (g <= gx) {
+      (at < x ? hi : lo) = x;
+      v = w;
+      gv = gw;
+      w = x;
+      gw = gx;
+      x = at;
+      gx = g;
     } else {
-      lo = x1;
-      x1 = x2;
-      g1 = g2;
-      x2 = lo + golden * (hi - lo);
-      g2 = gapAt(x2, axle, rail);
+      (at < x ? lo : hi) = at;
+      if (g <= gw || w == x) {
+        v = w;
+        gv = gw;
+        w = at;
+        gw = g;
+      } else if (g <= gv || v == x || v == w) {
+        v = at;
+        gv = g;
+      }
     }
   }
-  return g1 < g2 ? x1 : x2;
+  return x;
+}
+
+double WheelRailGeometry::scanRefine(double from, double to, double step, const Axle& axle,
+                                     const RailPose& rail) const {
+  const int steps = std::max(2, static_cast<int>(std::ceil((to - from) / step)));
+  double scan_best = from, scan_gap = kInfinity;
+  for (int k = 0; k <= steps; ++k) {
+    const double at = from + (to - from) * k / steps;
+    const double g = gapAt(at, axle, rail);
+    if (g < scan_gap) {
+      scan_gap = g;
+      scan_best = at;
+    }
+  }
+  const double h = (to - from) / steps;
+  return refine(std::max(from, scan_best - h), std::min(to, scan_best + h), kBranchTolerance,
+                axle, rail);
 }
 
 void WheelRailGeometry::evaluateLeft(double u, const Axle& axle, const RailPose& rail,
@@ -606,7 +668,13 @@ ContactBranches WheelRailGeometry::lookupBranches(WheelSide side, const Wheelset
           if (!at_low && !at_high) break;
           if (widening == kMaxWidenings || (at_low && from <= lowest) ||
               (at_high && to >= highest)) {
-            return solveBranches(side, wheelset_in, rail_in);
+            // The branch has drained into a neighbour's basin or sweeps beyond the widened
+            // bracket: the stretch beyond the bracket's end, where the gap still falls, up to
+            // the neighbouring branch is searched as the online search searches the wheel, by
+            // samples and a refinement at the lowest.
+            candidate = scanRefine(at_low ? lowest : candidate, at_high ? highest : candidate,
+                                   kCoarseStep, axle, rail);
+            break;
           }
           if (at_low) from = std::max(lowest, from - kWidening);
           if (at_high) to = std::min(highest, to + kWidening);
@@ -617,21 +685,9 @@ ContactBranches WheelRailGeometry::lookupBranches(WheelSide side, const Wheelset
         candidate = newtonRefine(interpolated, axle, rail);
       } else {
         // A steep cell on the flange root: the gap can have several shallow minima, so scan.
-        const double from = std::max(wheel_search_from_m_, corners[first] - kBranchMargin);
-        const double to = std::min(wheel_search_to_m_, corners[last] + kBranchMargin);
-        const int steps = std::max(2, static_cast<int>(std::ceil((to - from) / kBranchStep)));
-        double scan_best = from, scan_gap = kInfinity;
-        for (int k = 0; k <= steps; ++k) {
-          const double at = from + (to - from) * k / steps;
-          const double g = gapAt(at, axle, rail);
-          if (g < scan_gap) {
-            scan_gap = g;
-            scan_best = at;
-          }
-        }
-        const double h = (to - from) / steps;
-        candidate = refine(std::max(from, scan_best - h), std::min(to, scan_best + h),
-                           kBranchTolerance, axle, rail);
+        candidate = scanRefine(std::max(wheel_search_from_m_, corners[first] - kBranchMargin),
+                               std::min(wheel_search_to_m_, corners[last] + kBranchMargin),
+                               kBranchStep, axle, rail);
       }
       const bool only = first == 0 && last + 1 == count;
       first = last + 1;

@@ -167,6 +167,63 @@ TEST(ContactGeometry, TableFindsTheMinimumOfANearConformalJumpCell) {
   EXPECT_LE(worst, 1e-10);
 }
 
+TEST(ContactGeometry, TableFollowsADrainedBranchWithoutTheOnlineSearch) {
+  // Poses from the random 200 km/h run where a jump cell's branch, refined from its corners,
+  // runs to the end of its twice-widened bracket: it has drained into the neighbouring branch's
+  // basin. The lookup searches the stretch up to that branch instead of the whole wheel, and
+  // must find the online search's contact.
+  struct Pose {
+    WheelSide side;
+    WheelsetPose wheelset;
+    RailPose rail;
+  };
+  const Pose poses[] = {
+      {WheelSide::kLeft,
+       {-1.074600970e-03, 2.587636084e-04, 1.892278023e-04, -1.071086046e-04},
+       {-5.788827561e-04, -9.848110720e-05, 2.947213656e-04}},
+      {WheelSide::kRight,
+       {9.473222911e-04, 4.914531523e-04, 1.909833541e-05, 7.915294883e-05},
+       {5.706107253e-04, -2.368415047e-05, -1.827701670e-04}},
+      {WheelSide::kRight,
+       {-1.175902660e-03, 1.718912614e-03, 3.161410171e-04, -4.615216840e-04},
+       {-3.685647571e-04, 9.423410093e-04, -2.380663113e-04}},
+      {WheelSide::kLeft,
+       {4.624584661e-04, 2.635744002e-03, 9.147417538e-06, -1.873626017e-04},
+       {-1.221867868e-04, 2.107648556e-03, 3.674701107e-04}},
+      {WheelSide::kLeft,
+       {-8.119952400e-04, 6.497005990e-04, -6.200877058e-05, 1.876518638e-04},
+       {-3.989382202e-04, 1.031148541e-04, -6.614090172e-05}},
+      {WheelSide::kRight,
+       {3.720613787e-04, 2.656026480e-03, 2.070830202e-07, 3.099506432e-04},
+       {-2.645569513e-05, 2.153280229e-03, -2.027679318e-04}},
+      {WheelSide::kLeft,
+       {-1.887870883e-03, 2.397667874e-03, 9.818523214e-05, 1.251873485e-04},
+       {-1.401593878e-03, 1.972497606e-03, 1.713256447e-04}},
+      {WheelSide::kLeft,
+       {-5.433684968e-04, 1.500758360e-03, 8.334404008e-04, -2.869735911e-05},
+       {-6.796903520e-04, 1.590981564e-03, 6.547373709e-04}},
+      {WheelSide::kRight,
+       {-9.514817165e-04, 7.785255587e-04, 5.586126337e-04, 8.952992028e-05},
+       {1.077337349e-04, -1.852104083e-04, -2.475991442e-04}},
+      {WheelSide::kLeft,
+       {1.163270127e-03, 5.630769644e-04, -3.953604595e-04, 2.655121014e-04},
+       {3.281013554e-04, -2.724989159e-04, 5.871320886e-05}},
+  };
+  const WheelRailGeometry& geometry = s1002();
+  for (const Pose& pose : poses) {
+    const ContactBranches table = geometry.lookupBranches(pose.side, pose.wheelset, pose.rail);
+    const ContactBranches search = geometry.solveBranches(pose.side, pose.wheelset, pose.rail);
+    SCOPED_TRACE("lateral " + std::to_string(pose.wheelset.lateral_m));
+    EXPECT_TRUE(table.branch[0].from_table);  // the old lookup fell back to the online search
+    EXPECT_NEAR(table.branch[0].vertical_gap_m, search.branch[0].vertical_gap_m, 1e-10);
+    EXPECT_NEAR(table.branch[0].wheel_profile_y_m, search.branch[0].wheel_profile_y_m, 10e-6);
+    EXPECT_EQ(table.count, search.count);
+    if (table.count == 2 && search.count == 2) {
+      EXPECT_NEAR(table.branch[1].vertical_gap_m, search.branch[1].vertical_gap_m, 1e-10);
+    }
+  }
+}
+
 TEST(ContactGeometry, TableAgreesWithOnlineSearch) {
   // Poses of a wheelset in contact (rigid solution, then perturbed as in a dynamic run), over
   // moving rails: within 10 um on positions, 1 um on the gap, 0.5 % on angle and radius.

@@ -182,9 +182,12 @@ class WheelRailGeometry {
   /// if given, is the wheel's sample at the start.
   double newtonRefine(double u, const Axle& axle, const RailPose& rail,
                       const ProfileSample* wheel_at_u = nullptr) const;
-  /// Golden-section minimum of the gap over [lo, hi] to `tolerance`.
+  /// Minimum of the gap over [lo, hi] to `tolerance` (Brent: parabolic and golden-section steps).
   double refine(double lo, double hi, double tolerance, const Axle& axle,
                 const RailPose& rail) const;
+  /// Lowest gap over [from, to]: samples at most `step` apart, then refine() around the lowest.
+  double scanRefine(double from, double to, double step, const Axle& axle,
+                    const RailPose& rail) const;
   /// Canted-profile coordinate s of the rail under absolute Y; false off the rail.
   inline bool railCoordinateAt(double y_abs, const Axle& axle, const RailPose& rail,
                                double& s) const;
