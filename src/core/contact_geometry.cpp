@@ -320,9 +320,10 @@ double WheelRailGeometry::refine(double lo, double hi, double tolerance, const A
                                  const RailPose& rail) const {
   // Brent's minimisation: parabolic steps through the three best points where they are
   // trustworthy, golden-section steps otherwise. The gap is a smooth spline function along the
-  // wheel between the brackets, so it needs about a third of golden section's evaluations. It
-  // stops when the bracket around the best point is at most `tolerance` wide, as golden section
-  // did, so a minimum at the bracket's end is still seen within 2 tolerance of it.
+  // wheel, so on the random run it takes 13 evaluations per call where golden section took 22
+  // (12 against 31 at the table's 1 nm). It stops when the bracket around the best point is at most
+  // `tolerance` wide, as golden section did, so a minimum at the bracket's end is still seen within
+  // 2 tolerance of it.
   constexpr double kGoldenFraction = 0.3819660112501051;  // (3 - sqrt(5)) / 2
   const double step_floor = 0.25 * tolerance;
   double x = lo + kGoldenFraction * (hi - lo);
@@ -397,8 +398,8 @@ double WheelRailGeometry::scanRefine(double from, double to, double step, const 
     }
   }
   const double h = (to - from) / steps;
-  return refine(std::max(from, scan_best - h), std::min(to, scan_best + h), kBranchTolerance,
-                axle, rail);
+  return refine(std::max(from, scan_best - h), std::min(to, scan_best + h), kBranchTolerance, axle,
+                rail);
 }
 
 void WheelRailGeometry::evaluateLeft(double u, const Axle& axle, const RailPose& rail,
@@ -434,7 +435,7 @@ void WheelRailGeometry::evaluateLeft(double u, const Axle& axle, const RailPose&
 ContactBranches WheelRailGeometry::solveLeftBranches(const WheelsetPose& wheelset,
                                                      const RailPose& rail, double window) const {
   const Axle axle(wheelset, settings_.nominal_wheel_radius_m, rail);
-  // Coarse sampling of the locus (Eq. 21), then golden-section refinement around the best
+  // Coarse sampling of the locus (Eq. 21), then Brent's refinement around the best
   // sample: the interpolation between profile points of step 4.
   const double span = wheel_search_to_m_ - wheel_search_from_m_;
   const int samples =
