@@ -132,6 +132,51 @@ TEST(ZhaiIntegrator, FirstStepUsesZeroParameters) {
   EXPECT_DOUBLE_EQ(state.v(0), v1 + 1.5 * a1 * dt - 0.5 * a0 * dt);
 }
 
+TEST(ZhaiIntegrator, DynamicStorageSwapsTheAccelerationsAndMatchesFixedStorage) {
+  // With dynamic storage advanceKinematics() swaps a and a_prev instead of copying them: the
+  // trajectory must be the fixed-size one bit for bit.
+  LinearSystem<2> chain;
+  chain.mass << 2.0, 0.0, 0.0, 1.0;
+  chain.stiffness << 300.0, -100.0, -100.0, 100.0;
+  chain.damping << 0.6, -0.2, -0.2, 0.2;
+  struct DynamicSystem {
+    const LinearSystem<2>& fixed;
+    void computeAcceleration(const Eigen::VectorXd& x, const Eigen::VectorXd& v,
+                             const Eigen::VectorXd& f, Eigen::VectorXd& a) const {
+      LinearSystem<2>::Vector fixed_a;
+      fixed.computeAcceleration(x, v, f, fixed_a);
+      a = fixed_a;
+    }
+  };
+  const DynamicSystem dynamic_system{chain};
+  const ZhaiIntegrator integrator(1e-3);
+  SecondOrderState<LinearSystem<2>::Vector> fixed;
+  SecondOrderState<Eigen::VectorXd> dynamic;
+  fixed.x << 0.01, -0.02;
+  fixed.v << 0.3, 0.1;
+  dynamic.x = fixed.x;
+  dynamic.v = fixed.v;
+  dynamic.a.setZero(2);
+  dynamic.a_prev.setZero(2);
+  const LinearSystem<2>::Vector force(1.0, -0.5);
+  const Eigen::VectorXd dynamic_force = force;
+  integrator.initialize(chain, fixed, force);
+  integrator.initialize(dynamic_system, dynamic, dynamic_force);
+  for (int n = 0; n < 500; ++n) {
+    const double* const a_before = dynamic.a.data();
+    integrator.advanceKinematics(fixed);
+    integrator.advanceKinematics(dynamic);
+    ASSERT_EQ(dynamic.a_prev.data(), a_before);  // swapped, not copied
+    ASSERT_EQ(dynamic.a_prev(0), fixed.a_prev(0));
+    integrator.completeStep(chain, fixed, force);
+    integrator.completeStep(dynamic_system, dynamic, dynamic_force);
+  }
+  EXPECT_EQ(dynamic.x(0), fixed.x(0));
+  EXPECT_EQ(dynamic.x(1), fixed.x(1));
+  EXPECT_EQ(dynamic.v(0), fixed.v(0));
+  EXPECT_EQ(dynamic.v(1), fixed.v(1));
+}
+
 double amplitudeAfter(double omega_dt, int steps) {
   const Sdof system = dampedOscillator(1.0, 0.0);
   const ZhaiIntegrator integrator(omega_dt);  // omega = 1

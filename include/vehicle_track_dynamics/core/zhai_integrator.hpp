@@ -53,15 +53,33 @@ class ZhaiIntegrator {
     initializeAcceleration(system, state, f0);
   }
 
-  /// Moves x and v from t_{n-1} to t_n; afterwards a holds a_{n-1} until completeStep().
+  /// Moves x and v from t_{n-1} to t_n; afterwards a_prev holds a_{n-1}, and a is stale until
+  /// completeStep() (with dynamic storage the two buffers are swapped, not copied, so a then
+  /// holds a_{n-2}).
   template <class Storage>
   void advanceKinematics(SecondOrderState<Storage>& state) const {
     const double h = dt_;
     const double psi = state.step == 0 ? 0.0 : kPsi;
     const double phi = state.step == 0 ? 0.0 : kPhi;
-    state.x += h * state.v + ((0.5 + psi) * h * h) * state.a - (psi * h * h) * state.a_prev;
-    state.v += ((1.0 + phi) * h) * state.a - (phi * h) * state.a_prev;
-    state.a_prev = state.a;
+    const double x_by_a = (0.5 + psi) * h * h, x_by_a_prev = psi * h * h;
+    const double v_by_a = (1.0 + phi) * h, v_by_a_prev = phi * h;
+    // One pass over the four arrays instead of three, with the operations of
+    // x += h v + x_by_a a - x_by_a_prev a_prev and v += v_by_a a - v_by_a_prev a_prev in
+    // Eigen's order, so the result is the same bit for bit.
+    double* __restrict__ x = state.x.data();
+    double* __restrict__ v = state.v.data();
+    const double* __restrict__ a = state.a.data();
+    const double* __restrict__ a_prev = state.a_prev.data();
+    const Eigen::Index size = state.x.size();
+    for (Eigen::Index i = 0; i < size; ++i) {
+      x[i] += (h * v[i] + x_by_a * a[i]) - x_by_a_prev * a_prev[i];
+      v[i] += v_by_a * a[i] - v_by_a_prev * a_prev[i];
+    }
+    if constexpr (Storage::SizeAtCompileTime == Eigen::Dynamic) {
+      state.a_prev.swap(state.a);
+    } else {
+      state.a_prev = state.a;
+    }
     ++state.step;
     state.time_s += h;
   }
