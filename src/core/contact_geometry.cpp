@@ -662,6 +662,7 @@ ContactBranches WheelRailGeometry::lookupBranches(WheelSide side, const Wheelset
         const double lowest = first > 0 ? corners[first - 1] + kJumpMargin : wheel_search_from_m_;
         const double highest =
             last + 1 < count ? corners[last + 1] - kJumpMargin : wheel_search_to_m_;
+        bool drained = false;
         for (int widening = 0;; ++widening) {
           candidate = refine(from, to, kBranchTolerance, axle, rail);
           const bool at_low = candidate - from < 2 * kBranchTolerance;
@@ -669,16 +670,23 @@ ContactBranches WheelRailGeometry::lookupBranches(WheelSide side, const Wheelset
           if (!at_low && !at_high) break;
           if (widening == kMaxWidenings || (at_low && from <= lowest) ||
               (at_high && to >= highest)) {
-            // The branch has drained into a neighbour's basin or sweeps beyond the widened
-            // bracket: the stretch beyond the bracket's end, where the gap still falls, up to
-            // the neighbouring branch is searched as the online search searches the wheel, by
-            // samples and a refinement at the lowest.
+            // The branch sweeps beyond the widened bracket: the stretch beyond the bracket's end,
+            // where the gap still falls, up to the neighbouring branch (or the wheel's end) is
+            // searched as the online search searches the wheel, by samples and a refinement at
+            // the lowest. A minimum that is still at a neighbour's limit lies in that
+            // neighbour's basin: this branch has drained into it and has no minimum of its own.
             candidate = scanRefine(at_low ? lowest : candidate, at_high ? highest : candidate,
                                    kCoarseStep, axle, rail);
+            drained = (first > 0 && candidate - lowest < 2 * kBranchTolerance) ||
+                      (last + 1 < count && highest - candidate < 2 * kBranchTolerance);
             break;
           }
           if (at_low) from = std::max(lowest, from - kWidening);
           if (at_high) to = std::min(highest, to + kWidening);
+        }
+        if (drained) {
+          first = last + 1;
+          continue;
         }
       } else if (std::abs(wheel_.sample(0.5 * (corners[first] + corners[last])).slope) <
                  kFlangeSlope) {
@@ -712,6 +720,7 @@ ContactBranches WheelRailGeometry::lookupBranches(WheelSide side, const Wheelset
       }
       ++found;
     }
+    if (found == 0) return solveBranches(side, wheelset_in, rail_in);  // every branch drained
     result.count = 1;
     if (found >= 2 && best_gap[1] - best_gap[0] <= settings_.second_branch_window_m &&
         std::abs(chosen_u[1] - chosen_u[0]) >= 0.5 * kJumpThreshold) {
