@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "vehicle_track_dynamics/core/hertz_normal_force.hpp"
 
@@ -131,18 +132,18 @@ void WheelRailContactModel::wheelContact(WheelSide side, const WheelKinematics& 
   c.moment_on_wheel_nm =
       first_weight * c.moment_on_wheel_nm +
       second_weight * (second.moment_on_wheel_nm + lever.cross(second.force_on_wheel_n));
-  c.force_on_wheel_n = first_weight * c.force_on_wheel_n + second_weight * second.force_on_wheel_n;
-  c.normal_force_n = first_weight * c.normal_force_n + second_weight * second.normal_force_n;
-  c.normal_force_on_wheel_n =
-      first_weight * c.normal_force_on_wheel_n + second_weight * second.normal_force_on_wheel_n;
-  c.normal_compression_m =
-      first_weight * c.normal_compression_m + second_weight * second.normal_compression_m;
-  c.creep_forces.longitudinal_n = first_weight * c.creep_forces.longitudinal_n +
-                                  second_weight * second.creep_forces.longitudinal_n;
-  c.creep_forces.lateral_n =
-      first_weight * c.creep_forces.lateral_n + second_weight * second.creep_forces.lateral_n;
-  c.creep_forces.spin_moment_nm = first_weight * c.creep_forces.spin_moment_nm +
-                                  second_weight * second.creep_forces.spin_moment_nm;
+  const auto blend = [&](const auto& first, const auto& other) -> std::decay_t<decltype(first)> {
+    return first_weight * first + second_weight * other;
+  };
+  c.force_on_wheel_n = blend(c.force_on_wheel_n, second.force_on_wheel_n);
+  c.normal_force_n = blend(c.normal_force_n, second.normal_force_n);
+  c.normal_force_on_wheel_n = blend(c.normal_force_on_wheel_n, second.normal_force_on_wheel_n);
+  c.normal_compression_m = blend(c.normal_compression_m, second.normal_compression_m);
+  c.creep_forces.longitudinal_n =
+      blend(c.creep_forces.longitudinal_n, second.creep_forces.longitudinal_n);
+  c.creep_forces.lateral_n = blend(c.creep_forces.lateral_n, second.creep_forces.lateral_n);
+  c.creep_forces.spin_moment_nm =
+      blend(c.creep_forces.spin_moment_nm, second.creep_forces.spin_moment_nm);
   c.in_contact = c.in_contact || second.in_contact;
   c.coefficients_clamped = c.coefficients_clamped || second.coefficients_clamped;
   c.second_patch_weight = second_weight;

@@ -105,12 +105,6 @@ inline ProfileSample Profile::sample(double y_m) const {
   return s;
 }
 
-inline double Profile::height(double y_m) const {
-  double t;
-  const Interval& v = locate(y_m, t);
-  return (1 - t) * v.z0 + t * v.z1 +
-         v.h_squared_by_6 *
-             (((1 - t) * (1 - t) * (1 - t) - (1 - t)) * v.m0 + (t * t * t - t) * v.m1);
-}
+inline double Profile::height(double y_m) const { return sample(y_m).height_m; }
 
 }  // namespace vtd
