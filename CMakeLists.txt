@@ -65,6 +65,7 @@ add_library(vehicle_track_dynamics_core
   src/core/force_predictor.cpp
   src/core/coupling_iteration.cpp
   src/core/newmark_integrator.cpp
+  src/core/step_limit.cpp
   src/core/scenario.cpp
   src/core/simulation.cpp
 )
@@ -146,6 +147,7 @@ if(CATKIN_ENABLE_TESTING)
       test_vehicle_model
       test_track_model
       test_simulation
+      test_step_limit
       test_scenario
       test_allocation
       test_profile

@@ -7,7 +7,7 @@
          real_time_factor:=0 overrides:="{speed_kmh: 200, irregularity: {wavelength_m: 30}}" -->
 <launch>
   <!-- Scenario file (YAML, docs/PARAMETERS.md). -->
-  <arg name="scenario" default="$(find vehicle_track_dynamics)/config/scenarios/paper_periodic_alignment.yaml"/>
+  <arg name="scenario" default="$(find vehicle_track_dynamics)/config/scenarios/periodic_alignment.yaml"/>
   <!-- Simulated seconds per wall second: 1 real time, k > 1 faster, 0 as fast as possible. -->
   <arg name="real_time_factor" default="1.0"/>
   <!-- Scenario overrides: duration_s (s) and solver.method (direct | conventional | wlse);

@@ -7,7 +7,7 @@ wheel_profile: ../profiles/s1002_wheel.csv
 rail_profile: ../profiles/uic60_rail.csv
 speed_kmh: 100
 duration_s: 1.0
-dt_s: 1.0e-5
+dt_s: auto               # the largest step 1 ms / n within Zhai's limit (docs/PERFORMANCE.md)
 lead_in_m: 5             # statistics after the start-up of the first 5 m
 irregularity:
   type: none

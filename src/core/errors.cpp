@@ -19,6 +19,14 @@ std::string describeDivergence(double time_s, long step, const std::string& quan
   return out.str();
 }
 
+std::string describeInstability(double time_s, long step, const std::string& quantity,
+                                const std::string& reason) {
+  std::ostringstream out;
+  out << "unstable step at t = " << time_s << " s (step " << step << "): " << quantity << ": "
+      << reason;
+  return out.str();
+}
+
 }  // namespace
 
 ConfigError::ConfigError(std::vector<std::string> problems)
@@ -26,6 +34,13 @@ ConfigError::ConfigError(std::vector<std::string> problems)
 
 DivergenceError::DivergenceError(double time_s, long step, const std::string& quantity)
     : Error(describeDivergence(time_s, step, quantity)),
+      time_s_(time_s),
+      step_(step),
+      quantity_(quantity) {}
+
+DivergenceError::DivergenceError(double time_s, long step, const std::string& quantity,
+                                 const std::string& reason)
+    : Error(describeInstability(time_s, step, quantity, reason)),
       time_s_(time_s),
       step_(step),
       quantity_(quantity) {}

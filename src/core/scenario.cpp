@@ -6,12 +6,15 @@
 #include <sstream>
 
 #include "vehicle_track_dynamics/core/errors.hpp"
-#include "vehicle_track_dynamics/core/hertz_normal_force.hpp"
+#include "vehicle_track_dynamics/core/profile.hpp"
+#include "vehicle_track_dynamics/core/step_limit.hpp"
 #include "vehicle_track_dynamics/core/text.hpp"
 #include "vehicle_track_dynamics/core/track_model.hpp"
 #include "vehicle_track_dynamics/core/track_parameters.hpp"
 #include "vehicle_track_dynamics/core/vehicle_model.hpp"
 #include "vehicle_track_dynamics/core/vehicle_parameters.hpp"
+#include "vehicle_track_dynamics/core/wheel_rail_contact.hpp"
+#include "vehicle_track_dynamics/core/zhai_integrator.hpp"
 
 namespace vtd {
 namespace {
@@ -62,7 +65,9 @@ const ParameterTable<ScenarioFile>& scenarioTable() {
                 "forward speed");
     t.addNumber("duration_s", &F::duration_s, "s", 1.0, Range::openClosed(0.0, 36000.0),
                 "simulated time");
-    t.addNumber("dt_s", &F::dt_s, "s", 1.0, Range::openClosed(0.0, 1e-3), "time step");
+    t.addNumber("dt_s", &F::dt_s, "s", 1.0, Range::openClosed(0.0, 1e-3),
+                "time step, or auto: the largest step 1 / (n output.rate_hz) within 0.9 of "
+                "Zhai's stability limit at 1.25 times the static wheel loads");
     t.addNumber("lead_in_m", &F::lead_in_m, "m", 1.0, Range::closed(0.0, 1e5),
                 "fade-in length of the irregularity; statistics start after it");
     t.addNumber("initial.wheelset_lateral_m", &F::initial_wheelset_lateral_m, "m", 1.0,
@@ -172,19 +177,6 @@ FlatDocument applyOverrides(FlatDocument document, const std::vector<std::string
   return document;
 }
 
-double wheelRailContactFrequencyRadPerS(const VehicleModel& vehicle, const TrackModel& track) {
-  // The linearised Hertz spring (dN/ddelta = 1.5 N^(1/3) / G at the static load) between half a
-  // wheelset and the rail's modal mass under the wheel, m_r L_s (N_s + 1) / K.
-  const double load = vehicle.staticWheelLoads()[0].left_n;
-  const double g = hertzConstant(vehicle.parameters().nominal_wheel_radius_m);
-  const double stiffness = 1.5 * std::cbrt(load) / g;
-  const double wheel_mass = 0.5 * vehicle.parameters().wheelset.mass_kg;
-  const auto& p = track.parameters();
-  const double rail_mass = p.rail.mass_per_length_kg_per_m * p.sleeper.spacing_m *
-                           (track.sleepers() + 1) / track.modes();
-  return std::sqrt(stiffness * (1.0 / wheel_mass + 1.0 / rail_mass));
-}
-
 }  // namespace
 
 const char* methodName(CouplingMethod method) {
@@ -211,10 +203,15 @@ std::string scenarioParametersMarkdown() { return scenarioTable().markdown(); }
 
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   const FlatDocument document = applyOverrides(loadFlatYaml(path), overrides);
+  // dt_s: auto is resolved in stage 3, from the models; the table reads numbers only.
+  const auto dt_entry = document.entries.find("dt_s");
+  const bool automatic_step = dt_entry != document.entries.end() && dt_entry->second.text == "auto";
+  FlatDocument numbers = document;
+  if (automatic_step) numbers.entries.erase("dt_s");
   ScenarioFile file;
   ErrorCollector errors;
-  scenarioTable().read(document, file, errors);
-  scenarioTable().validate(document, file, errors);
+  scenarioTable().read(numbers, file, errors);
+  scenarioTable().validate(numbers, file, errors);
 
   Scenario s;
   s.source = path;
@@ -228,11 +225,12 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   s.rail_profile_file = resolve(base, file.rail_profile);
   s.speed_mps = file.speed_kmh / 3.6;
   s.duration_s = file.duration_s;
-  s.dt_s = file.dt_s;
+  s.dt_s = automatic_step ? 1.0 / file.output_rate_hz : file.dt_s;
+  s.automatic_time_step = automatic_step;
   s.lead_in_m = file.lead_in_m;
   s.initial_wheelset_lateral_m = file.initial_wheelset_lateral_m;
   s.output_rate_hz = file.output_rate_hz;
-  if (file.output_rate_hz * file.dt_s > 1.0 + 1e-9) {
+  if (!automatic_step && file.output_rate_hz * file.dt_s > 1.0 + 1e-9) {
     errors.add(locate(document, "output.rate_hz") + ": value " + formatValue(file.output_rate_hz) +
                " Hz is out of range; valid range (0, " + formatValue(1.0 / file.dt_s) +
                "] Hz: at most one sample per time step");
@@ -297,6 +295,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   solver.predictor.order = file.predictor_order;
   solver.predictor.forgetting_factor = file.forgetting_factor;
   solver.predictor.robust_weights = file.robust_weights;
+  solver.stability_check = file.stability_check;
   errors.throwIfAny();
 
   // Stage 2: the model files it names (each reports its own problems).
@@ -314,21 +313,49 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   }
   errors.throwIfAny();
 
-  // Stage 3: Zhai's explicit scheme is stable only below its limit for the stiffest mode.
-  if (solver.integrator == IntegratorKind::kZhai && file.stability_check) {
-    const double omega_max = std::max({vehicle->highestNaturalFrequencyRadPerS(),
-                                       track->highestNaturalFrequencyRadPerS(),
-                                       wheelRailContactFrequencyRadPerS(*vehicle, *track)});
-    const double limit = ZhaiIntegrator::stableTimeStep(omega_max);
-    if (s.dt_s > limit) {
-      std::ostringstream out;
-      out << locate(document, "dt_s") << ": value " << s.dt_s
-          << " s is out of range; valid range (0, " << limit
-          << "] s: Zhai's explicit scheme is stable for omega dt <= "
-          << ZhaiIntegrator::stabilityLimitOmega() << " and the highest natural frequency of "
-          << "the models (with the wheel-rail contact) is " << omega_max / (2.0 * M_PI) << " Hz";
-      errors.add(out.str());
+  // Stage 3: the time step. Zhai's explicit scheme is stable only below the limits of the
+  // stiffest mode and of the creep forces' damping on the rail (step_limit.hpp); dt_s: auto
+  // takes a margin below the limit at raised wheel loads.
+  std::unique_ptr<WheelRailGeometry> geometry;
+  try {
+    geometry = std::make_unique<WheelRailGeometry>(
+        Profile::load(s.wheel_profile_file, ProfileKind::kWheel),
+        Profile::load(s.rail_profile_file, ProfileKind::kRail),
+        wheelRailPairSettings(vehicle->parameters(), track->parameters()));
+  } catch (const ConfigError& e) {
+    for (const std::string& problem : e.problems()) errors.add(problem);
+  }
+  errors.throwIfAny();
+  const WheelRailContactModel contact(*vehicle, *track, *geometry,
+                                      wheelRailContactSettings(track->parameters()));
+  const StepLimits limits = zhaiStepLimits(*vehicle, *track, contact, s.speed_mps, 1.0);
+  s.step_limit_s = limits.limit_s;
+  s.step_limit_mechanism = limits.governing();
+  if (automatic_step) {
+    const StepLimits loaded =
+        zhaiStepLimits(*vehicle, *track, contact, s.speed_mps, kAutoStepLoadFactor);
+    s.dt_s = automaticTimeStep(loaded.limit_s, s.output_rate_hz);
+  } else if (solver.integrator == IntegratorKind::kZhai && file.stability_check &&
+             s.dt_s > limits.limit_s) {
+    std::ostringstream out;
+    out << locate(document, "dt_s") << ": value " << s.dt_s
+        << " s is out of range; valid range (0, " << limits.limit_s << "] s at " << file.speed_kmh
+        << " km/h: Zhai's explicit scheme ";
+    if (limits.creep_limit_s < limits.frequency_limit_s) {
+      out << "integrates the creep forces as a dashpot on the rail under the wheel, with the "
+          << "damping rate c/m = " << limits.creep_damping_rate_per_s
+          << " 1/s (wheelset at y = " << 1e3 * limits.creep_wheelset_lateral_m
+          << " mm, static loads), stable for c/m dt <= 1 less the rail's stiffness";
+    } else {
+      out << "is stable for omega dt <= " << ZhaiIntegrator::stabilityLimitOmega()
+          << " and the highest natural frequency of the models (with the wheel-rail contact) is "
+          << std::max({limits.vehicle_frequency_rad_per_s, limits.track_frequency_rad_per_s,
+                       limits.contact_frequency_rad_per_s}) /
+                 (2.0 * M_PI)
+          << " Hz";
     }
+    out << "; dt_s: auto picks a step with a margin";
+    errors.add(out.str());
   }
   errors.throwIfAny();
   return s;

@@ -1,6 +1,8 @@
 #include "vehicle_track_dynamics/core/simulation.hpp"
 
 #include <cmath>
+#include <limits>
+#include <sstream>
 
 #include "vehicle_track_dynamics/core/errors.hpp"
 #include "vehicle_track_dynamics/core/profile.hpp"
@@ -57,7 +59,12 @@ Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario)
       newmark_track_(models.track, scenario.dt_s),
       iteration_(scenario.solver.coupling),
       contact_(models.vehicle, models.track, models.geometry,
-               wheelRailContactSettings(models.track.parameters())) {
+               wheelRailContactSettings(models.track.parameters())),
+      stable_creep_damping_rate_per_s_(
+          scenario.solver.integrator == IntegratorKind::kZhai && scenario.solver.stability_check
+              ? ZhaiIntegrator::stableDampingRate(models.track.highestNaturalFrequencyRadPerS(),
+                                                  scenario.dt_s)
+              : std::numeric_limits<double>::infinity()) {
   validate(scenario.solver.predictor);
   const VehicleModel& vehicle = models_.vehicle;
   const TrackModel& track = models_.track;
@@ -116,6 +123,7 @@ Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario)
   zhai_.initialize(track, state.track, state.track_force);
   state.evaluations = 1;
   checkFinite(state);
+  checkCreepStability(state);
 }
 
 ForceChannels Simulation::channelsOf(const WheelContactSet& contacts) {
@@ -212,6 +220,33 @@ void Simulation::step(SimulationState& state) const {
   }
   state.total_evaluations += state.evaluations;
   checkFinite(state);
+  checkCreepStability(state);
+}
+
+void Simulation::checkCreepStability(SimulationState& state) const {
+  int worst = 0;
+  for (int i = 1; i < kWheels; ++i) {
+    if (state.contacts[i].creep_damping_rate_per_s > state.contacts[worst].creep_damping_rate_per_s)
+      worst = i;
+  }
+  const double rate = state.contacts[worst].creep_damping_rate_per_s;
+  if (!(rate > stable_creep_damping_rate_per_s_)) {
+    state.creep_growth_log = 0.0;
+    return;
+  }
+  const double dt = scenario_.dt_s;
+  state.creep_growth_log += std::log(ZhaiIntegrator::spectralRadius(
+      models_.track.highestNaturalFrequencyRadPerS() * dt, rate * dt));
+  if (state.creep_growth_log <= std::log(kMaxCreepGrowth)) return;
+  std::ostringstream reason;
+  reason << "its creep damping rate c/m = " << rate << " 1/s is beyond the "
+         << stable_creep_damping_rate_per_s_ << " 1/s that dt_s = " << dt
+         << " s keeps stable (normal force " << state.contacts[worst].normal_force_n
+         << " N), long enough for a perturbation to grow " << kMaxCreepGrowth
+         << " times: a smaller dt_s, or dt_s: auto, is needed";
+  throw DivergenceError(state.vehicle.time_s, state.vehicle.step,
+                        "creep forces of wheel " + channelName(lateralChannel(worst)).substr(2, 2),
+                        reason.str());
 }
 
 void Simulation::checkFinite(const SimulationState& state) const {

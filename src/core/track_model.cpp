@@ -256,6 +256,20 @@ void TrackModel::modeShapes(const TrackState& state, const double* x_m, int coun
   }
 }
 
+Eigen::Vector3d TrackModel::railPointCompliance(double x_local_m) const {
+  // A force F at x gives the modal forces load_scale F sin(k pi x / L) (addLoad) and the point
+  // the acceleration sum_k sin(k pi x / L) times those over the block mass.
+  double sum_of_squares = 0.0;
+  for (int k = 1; k <= modes_; ++k) {
+    const double shape = std::sin(k * M_PI * x_local_m / window_length_m_);
+    sum_of_squares += shape * shape;
+  }
+  using namespace track_dof;
+  return load_scale_ * sum_of_squares *
+         Eigen::Vector3d(inverse_mass_(kLeftLateral), inverse_mass_(kLeftVertical),
+                         inverse_mass_(kLeftTorsion));
+}
+
 void TrackModel::addLoad(const RailLoad& load, const ModeShapeRow& shape, TrackBlock& f) const {
   const int row = railRow(static_cast<int>(load.rail));
   f.row(row + 0) += (load_scale_ * load.lateral_n) * shape;

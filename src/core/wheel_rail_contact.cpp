@@ -53,6 +53,62 @@ WheelRailContactModel::WheelRailContactModel(const VehicleModel& vehicle, const 
                         (2.0 * (1.0 + settings.material.poisson_ratio))) {
   static_penetration_m_.fill(0.0);
   reference_gap_m_.fill(0.0);
+  // The window keeps the car body within half a bay of its centre, so each wheelset sits within
+  // half a bay of its offset from there.
+  const double centre = 0.5 * track.windowLength();
+  const double half_bay = 0.5 * track.sleeperSpacing();
+  constexpr int kSamplesPerBay = 16;
+  for (const double offset : vehicle.wheelsetOffsets()) {
+    for (int i = 0; i <= kSamplesPerBay; ++i) {
+      const double x = centre + offset + half_bay * (2.0 * i / kSamplesPerBay - 1.0);
+      rail_compliance_ = rail_compliance_.cwiseMax(track.railPointCompliance(x));
+    }
+  }
+}
+
+double WheelRailContactModel::pointCompliance(const ContactGeometry& g,
+                                              const Eigen::Vector3d& d) const {
+  // Rail: its twist centre moves laterally, vertically and rolls; the point is p from there.
+  const Eigen::Vector3d& p = g.from_rail_twist_centre_m;
+  const double rail_torsion_arm = p.y() * d.z() - p.z() * d.y();
+  const double rail = rail_compliance_.x() * d.y() * d.y() + rail_compliance_.y() * d.z() * d.z() +
+                      rail_compliance_.z() * rail_torsion_arm * rail_torsion_arm;
+  // Wheel: the wheelset body (the rigid spin about its axle is the pitch inertia).
+  const RigidBodyInertia& w = vehicle_.parameters().wheelset;
+  const Eigen::Vector3d arm = g.from_wheelset_centre_m.cross(d);
+  const double wheel = d.squaredNorm() / w.mass_kg + arm.x() * arm.x() / w.roll_inertia_kgm2 +
+                       arm.y() * arm.y() / w.pitch_inertia_kgm2 +
+                       arm.z() * arm.z() / w.yaw_inertia_kgm2;
+  return rail + wheel;
+}
+
+double WheelRailContactModel::creepDampingRate(
+    const ContactGeometry& g, const ContactEllipse& ellipse, const Flexibilities& flexibilities,
+    const Eigen::Vector3d& x_c, const Eigen::Vector3d& y_c, double running_speed_mps) const {
+  // Kalker's linear coefficients G a b C_ii, written with FASTSIM's L_i = 8 a / (3 C_ii G).
+  const double ab_8a_3 = 8.0 * ellipse.a_m * ellipse.a_m * ellipse.b_m / 3.0;
+  const double longitudinal = ab_8a_3 / flexibilities.l1 * pointCompliance(g, x_c);
+  const double lateral = ab_8a_3 / flexibilities.l2 * pointCompliance(g, y_c);
+  return std::max(longitudinal, lateral) / running_speed_mps;
+}
+
+double WheelRailContactModel::creepDampingRate(const ContactGeometry& g, double normal_force_n,
+                                               double speed_mps) const {
+  if (!(normal_force_n > 0.0)) return 0.0;
+  ContactCurvatures curvatures;
+  curvatures.wheel_longitudinal_per_m =
+      std::cos(std::atan(g.wheel_profile_slope)) / g.rolling_radius_m;
+  curvatures.wheel_lateral_per_m = g.wheel_lateral_curvature_per_m;
+  curvatures.rail_lateral_per_m = g.rail_lateral_curvature_per_m;
+  const HertzContact hertz =
+      hertz_.evaluate(curvatures, normal_force_n, settings_.material, settings_.material);
+  const ContactEllipse ellipse{hertz.a_m, hertz.b_m};
+  const Flexibilities flexibilities = kalkerFlexibilitiesClamped(
+      ellipse, shear_modulus_pa_, settings_.material.poisson_ratio, nullptr);
+  const Eigen::Vector3d axle = Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d x_c = axle.cross(g.normal).normalized();
+  const Eigen::Vector3d y_c = g.normal.cross(x_c);
+  return creepDampingRate(g, ellipse, flexibilities, x_c, y_c, speed_mps);
 }
 
 WheelRailContactModel::WheelKinematics WheelRailContactModel::kinematicsOf(
@@ -144,6 +200,7 @@ void WheelRailContactModel::wheelContact(WheelSide side, const WheelKinematics& 
   c.creep_forces.lateral_n = blend(c.creep_forces.lateral_n, second.creep_forces.lateral_n);
   c.creep_forces.spin_moment_nm =
       blend(c.creep_forces.spin_moment_nm, second.creep_forces.spin_moment_nm);
+  c.creep_damping_rate_per_s = blend(c.creep_damping_rate_per_s, second.creep_damping_rate_per_s);
   c.in_contact = c.in_contact || second.in_contact;
   c.coefficients_clamped = c.coefficients_clamped || second.coefficients_clamped;
   c.second_patch_weight = second_weight;
@@ -205,6 +262,8 @@ void WheelRailContactModel::patchContact(const ContactGeometry& geometry, const 
       c.ellipse, shear_modulus_pa_, settings_.material.poisson_ratio, &c.coefficients_clamped);
   c.creep_forces = fastsim_.evaluate(c.ellipse, c.normal_force_n, c.creepages,
                                      settings_.friction_coefficient, flexibilities);
+  c.creep_damping_rate_per_s =
+      creepDampingRate(g, c.ellipse, flexibilities, x_c, y_c, running_speed);
   c.normal_force_on_wheel_n = c.normal_force_n * z_c;
   c.force_on_wheel_n = c.creep_forces.longitudinal_n * x_c + c.creep_forces.lateral_n * y_c +
                        c.normal_force_on_wheel_n;

@@ -1,13 +1,15 @@
 #include "vehicle_track_dynamics/core/zhai_integrator.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <limits>
 
 namespace vtd {
 namespace {
 
-// Amplification matrix of the scheme for x'' = -Omega^2 x with h = 1, acting on
+// Amplification matrix of the scheme for x'' = -Omega^2 x - Gamma x' with h = 1, acting on
 // (x_{n-1}, v_{n-1}, a_{n-1}, a_{n-2}).
-double spectralRadius(double omega) {
+double amplificationRadius(double omega, double gamma) {
   const double psi = ZhaiIntegrator::kPsi;
   const double phi = ZhaiIntegrator::kPhi;
   const double w2 = omega * omega;
@@ -16,12 +18,14 @@ double spectralRadius(double omega) {
   amplification.row(0) << 1.0, 1.0, 0.5 + psi, -psi;
   // v_n row
   amplification.row(1) << 0.0, 1.0, 1.0 + phi, -phi;
-  // a_n = -w2 x_n
-  amplification.row(2) = -w2 * amplification.row(0);
+  // a_n = -w2 x_n - gamma v_n
+  amplification.row(2) = -w2 * amplification.row(0) - gamma * amplification.row(1);
   // a_{n-1}
   amplification.row(3) << 0.0, 0.0, 1.0, 0.0;
   return amplification.eigenvalues().cwiseAbs().maxCoeff();
 }
+
+constexpr double kRadiusTolerance = 1e-12;
 
 }  // namespace
 
@@ -31,11 +35,43 @@ double ZhaiIntegrator::stabilityLimitOmega() {
     double unstable = 4.0;
     for (int i = 0; i < 200 && unstable - stable > 1e-12; ++i) {
       const double mid = 0.5 * (stable + unstable);
-      (spectralRadius(mid) <= 1.0 + 1e-12 ? stable : unstable) = mid;
+      (amplificationRadius(mid, 0.0) <= 1.0 + kRadiusTolerance ? stable : unstable) = mid;
     }
     return stable;
   }();
   return limit;
+}
+
+double ZhaiIntegrator::spectralRadius(double omega_dt, double gamma_dt) {
+  return amplificationRadius(omega_dt, gamma_dt);
+}
+
+double ZhaiIntegrator::stableTimeStep(double omega_rad_per_s, double gamma_per_s) {
+  // Bisection on dt between a stable step (omega dt and gamma dt far inside the region) and one
+  // beyond the undamped or the pure-damping limit, whichever is smaller.
+  const double rate = std::max(omega_rad_per_s, gamma_per_s);
+  if (!(rate > 0.0)) return std::numeric_limits<double>::infinity();
+  double stable = 1e-6 / rate;
+  double unstable = 4.0 / rate;
+  for (int i = 0; i < 200 && unstable - stable > 1e-12 * unstable; ++i) {
+    const double mid = 0.5 * (stable + unstable);
+    const bool ok =
+        amplificationRadius(omega_rad_per_s * mid, gamma_per_s * mid) <= 1.0 + kRadiusTolerance;
+    (ok ? stable : unstable) = mid;
+  }
+  return stable;
+}
+
+double ZhaiIntegrator::stableDampingRate(double omega_rad_per_s, double dt_s) {
+  const double omega_dt = omega_rad_per_s * dt_s;
+  if (amplificationRadius(omega_dt, 0.0) > 1.0 + kRadiusTolerance) return 0.0;
+  double stable = 0.0;
+  double unstable = 4.0;  // gamma dt beyond the pure-damping limit of 1
+  for (int i = 0; i < 200 && unstable - stable > 1e-12; ++i) {
+    const double mid = 0.5 * (stable + unstable);
+    (amplificationRadius(omega_dt, mid) <= 1.0 + kRadiusTolerance ? stable : unstable) = mid;
+  }
+  return stable / dt_s;
 }
 
 }  // namespace vtd

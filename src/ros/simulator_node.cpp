@@ -10,7 +10,7 @@
 #include "vehicle_track_dynamics/tools/simulate_tool.hpp"
 
 #ifndef VTD_DEFAULT_SCENARIO
-#define VTD_DEFAULT_SCENARIO "config/scenarios/paper_periodic_alignment.yaml"
+#define VTD_DEFAULT_SCENARIO "config/scenarios/periodic_alignment.yaml"
 #endif
 
 namespace vtd {
@@ -274,6 +274,9 @@ int SimulatorNode::run() {
       methodName(scenario_.solver.method), integratorName(scenario_.solver.integrator),
       options_.real_time_factor, options_.real_time_factor == 0.0 ? " (as fast as possible)" : "",
       options_.loop ? ", looping" : "");
+  ROS_INFO("time step %g s%s; Zhai's stability limit at this speed %g s (%s)", scenario_.dt_s,
+           scenario_.automatic_time_step ? " (dt_s: auto)" : "", scenario_.step_limit_s,
+           scenario_.step_limit_mechanism.c_str());
   if (recording_) {
     ROS_INFO("recording to '%s' at %g Hz%s", recording_->path().c_str(),
              1.0 / (bag_every_ * scenario_.dt_s), options_.bag_lz4 ? " (LZ4)" : "");

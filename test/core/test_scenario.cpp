@@ -35,12 +35,21 @@ std::string problemsOf(const std::string& path, const std::vector<std::string>& 
 }
 
 TEST(Scenario, ShippedScenariosLoad) {
-  for (const char* name : {"smooth_track", "paper_periodic_alignment", "paper_periodic_profile",
-                           "paper_random_200kmh", "paper_periodic_alignment_short",
-                           "paper_periodic_profile_short", "paper_random_200kmh_short"}) {
+  // The paper's scenarios keep its step; the others take the automatic one.
+  for (const char* name :
+       {"paper_periodic_alignment", "paper_periodic_profile", "paper_random_200kmh",
+        "paper_periodic_alignment_short", "paper_periodic_profile_short",
+        "paper_random_200kmh_short", "smooth_track", "periodic_alignment"}) {
     SCOPED_TRACE(name);
     const Scenario s = loadScenario(kConfig + "/scenarios/" + name + ".yaml");
-    EXPECT_DOUBLE_EQ(s.dt_s, 1e-5);
+    const bool paper = std::string(name).rfind("paper_", 0) == 0;
+    EXPECT_EQ(s.automatic_time_step, !paper);
+    if (paper) {
+      EXPECT_DOUBLE_EQ(s.dt_s, 1e-5);
+    } else {
+      EXPECT_GT(s.dt_s, 2e-5);
+    }
+    EXPECT_LT(s.dt_s, s.step_limit_s);
     EXPECT_EQ(s.vehicle_file, kConfig + "/scenarios/../vehicles/crh2.yaml");
   }
   const Scenario alignment = loadScenario(kConfig + "/scenarios/paper_periodic_alignment.yaml");
@@ -104,10 +113,12 @@ TEST(Scenario, DirectCouplingNeedsTheExplicitIntegrator) {
 TEST(Scenario, TimeStepAboveTheStabilityLimitIsRejectedWithTheLimit) {
   const std::string path = writeScenario("time_step", "dt_s: 5e-4\n");
   const std::string message = problemsOf(path);
-  EXPECT_NE(message.find("key 'dt_s': value 0.0005 s is out of range; valid range (0, 0.000"),
+  EXPECT_NE(message.find("key 'dt_s': value 0.0005 s is out of range; valid range (0, 3.0"),
             std::string::npos)
       << message;
-  EXPECT_NE(message.find("Zhai's explicit scheme is stable for omega dt <= 2"), std::string::npos)
+  EXPECT_NE(message.find("s at 100 km/h: Zhai's explicit scheme integrates the creep forces as a "
+                         "dashpot on the rail under the wheel"),
+            std::string::npos)
       << message;
   // Newmark is unconditionally stable: only the range of the key applies.
   EXPECT_EQ(problemsOf(path, {"solver.integrator=newmark", "solver.method=wlse"}), "");

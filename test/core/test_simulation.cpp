@@ -179,6 +179,7 @@ TEST(Simulation, LateralKickDecaysOnASmoothTrackBelowTheCriticalSpeed) {
 TEST(Simulation, DivergenceNamesTimeStepAndQuantity) {
   Scenario s = scenario("smooth_track");
   s.dt_s = 4e-4;  // twice the stability limit of the track; loadScenario would reject it
+  s.solver.stability_check = false;  // or the creep check would stop it before the first step
   const Simulation simulation(modelsOf("smooth_track"), s);
   SimulationState state = simulation.initialState();
   try {

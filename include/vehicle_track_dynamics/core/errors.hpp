@@ -31,10 +31,14 @@ class ModelError : public Error {
   using Error::Error;
 };
 
-/// A NaN or Inf appeared in the state: names the time, the step and the quantity.
+/// A NaN or Inf appeared in the state, or the step became unstable: names the time, the step and
+/// the quantity.
 class DivergenceError : public Error {
  public:
   DivergenceError(double time_s, long step, const std::string& quantity);
+  /// A finite state that the step can no longer be trusted with (e.g. the step is beyond the
+  /// stability limit of the contact): "unstable step at t = ... s (step n): quantity: reason".
+  DivergenceError(double time_s, long step, const std::string& quantity, const std::string& reason);
   double time_s() const { return time_s_; }
   long step() const { return step_; }
   const std::string& quantity() const { return quantity_; }

@@ -29,6 +29,9 @@ struct SolverSettings {
   IntegratorKind integrator = IntegratorKind::kZhai;
   CouplingSettings coupling;
   PredictorSettings predictor;
+  /// Reject a Zhai step above the stability limit, and stop a run whose creep damping exceeds
+  /// it (false: run it and let it go wrong, for studying the instability).
+  bool stability_check = true;
 };
 
 enum class IrregularityType { kNone, kPeriodic, kSpectrum, kFile };
@@ -59,6 +62,12 @@ struct Scenario {
   double speed_mps = 100.0 / 3.6;
   double duration_s = 1.0;
   double dt_s = 1e-5;
+  /// dt_s: auto: dt_s is the step picked below the stability limit (step_limit.hpp).
+  bool automatic_time_step = false;
+  /// The Zhai step's stability limit at this speed and the static loads (s), and what sets it
+  /// ("creep damping" or "natural frequency").
+  double step_limit_s = 0.0;
+  std::string step_limit_mechanism;
   /// Length of the irregularity's fade-in after its start; statistics (summary max_abs) begin
   /// once the car body has run irregularity.start_m + lead_in_m.
   double lead_in_m = 0.0;

@@ -35,6 +35,10 @@ using ForceChannels = std::array<double, kForceChannels>;
 inline int lateralChannel(int wheel) { return 2 * wheel; }
 inline int verticalChannel(int wheel) { return 2 * wheel + 1; }
 
+/// The growth a perturbation of the creep forces may have had, over steps beyond their stability
+/// limit, before the run is stopped (Simulation::step).
+constexpr double kMaxCreepGrowth = 100.0;
+
 /// "Q_1L_N"-style name of a channel, for messages.
 std::string channelName(int channel);
 
@@ -65,6 +69,9 @@ struct SimulationState {
   ForceChannels converged{};  ///< Q and P of the last step
   ForceChannels start{};      ///< the iteration's start in the last step (prediction or last)
   ForcePredictorBank<kForceChannels> predictor;
+  /// log of the growth a perturbation of the creep forces could have had over the consecutive
+  /// steps whose creep damping was beyond the step's limit (0 while it is within).
+  double creep_growth_log = 0.0;
   int evaluations = 0;  ///< force evaluations in the last step
   Residual residual;    ///< of the last step (0 for direct)
   long total_evaluations = 0;
@@ -80,8 +87,9 @@ class Simulation {
   /// deflected under the static wheel loads, forces evaluated at t_0.
   const SimulationState& initialState() const { return initial_state_; }
 
-  /// One step of dt. Throws DivergenceError on a non-finite state and ConvergenceError when the
-  /// iteration does not converge within max_iterations.
+  /// One step of dt. Throws DivergenceError on a non-finite state or a step beyond the creep
+  /// forces' stability limit, and ConvergenceError when the iteration does not converge within
+  /// max_iterations.
   void step(SimulationState& state) const;
 
   const Scenario& scenario() const { return scenario_; }
@@ -108,6 +116,11 @@ class Simulation {
   /// The wheel-rail model at the current x_n, v_n (Step 6/7).
   void evaluateContacts(SimulationState& state) const;
   void checkFinite(const SimulationState& state) const;
+  /// Throws DivergenceError once a perturbation of the creep forces could have grown by
+  /// kMaxCreepGrowth over consecutive steps whose creep damping is beyond the step's stability
+  /// limit (Zhai only): the run would go on, bounded by mu N, with wrong forces. A brief
+  /// excursion, such as the impact of an initial offset, is let through.
+  void checkCreepStability(SimulationState& state) const;
 
   const ScenarioModels& models_;
   Scenario scenario_;
@@ -117,6 +130,9 @@ class Simulation {
   NewmarkTrackSolver newmark_track_;
   CouplingIteration iteration_;
   WheelRailContactModel contact_;
+  /// The largest creep damping rate (1/s) stable at dt beside the track's highest frequency;
+  /// infinite when not checked (Newmark, or solver.stability_check false).
+  double stable_creep_damping_rate_per_s_;
   SimulationState initial_state_;
 };
 

@@ -137,6 +137,12 @@ class TrackModel {
   /// Returns the number of shifts made (usually 0, at most a few).
   int followVehicle(TrackState& state, double vehicle_centre_x_m) const;
 
+  /// Point compliance of a rail's twist centre at window coordinate x_local_m (0..L): the
+  /// acceleration of the modal rail alone per unit force, sum_k phi_k(x)^2 / m_k, laterally and
+  /// vertically (1/kg) and in torsion per unit moment (1/(kg m^2)). The time-step limit of the
+  /// creep forces, which act as a dashpot on this small mass, is built on it.
+  Eigen::Vector3d railPointCompliance(double x_local_m) const;
+
   /// Highest natural frequency over all blocks, rad/s.
   double highestNaturalFrequencyRadPerS() const { return highest_frequency_rad_per_s_; }
 

@@ -55,8 +55,12 @@ struct WheelContact {
   Eigen::Vector3d force_on_wheel_n = Eigen::Vector3d::Zero();         ///< x, y = Q, z = P
   Eigen::Vector3d normal_force_on_wheel_n = Eigen::Vector3d::Zero();  ///< its normal part
   Eigen::Vector3d moment_on_wheel_nm = Eigen::Vector3d::Zero();       ///< spin moment vector
-  double lateral_force_n() const { return force_on_wheel_n.y(); }     ///< Q
-  double vertical_force_n() const { return force_on_wheel_n.z(); }    ///< P
+  /// gamma = c / m (1/s) of the creep forces as a dashpot on the wheel's and the rail's point
+  /// masses: Kalker's linear coefficient over the running speed times the point compliance, in
+  /// the stiffer of the two contact-plane directions. Zhai's scheme needs gamma dt below 1.
+  double creep_damping_rate_per_s = 0.0;
+  double lateral_force_n() const { return force_on_wheel_n.y(); }   ///< Q
+  double vertical_force_n() const { return force_on_wheel_n.z(); }  ///< P
 };
 using WheelContactSet = std::array<WheelContact, kWheels>;
 
@@ -117,6 +121,12 @@ class WheelRailContactModel {
   /// Reference gap and static vertical penetration of wheel i (after setReference()).
   double referenceGap(int wheel) const { return reference_gap_m_[wheel]; }
 
+  /// creep_damping_rate_per_s of a patch at `geometry` (a wheelset at zero roll and yaw) carrying
+  /// the normal force normal_force_n, at the running speed speed_mps: the time-step limit's
+  /// estimate before a run (step_limit.hpp).
+  double creepDampingRate(const ContactGeometry& geometry, double normal_force_n,
+                          double speed_mps) const;
+
  private:
   WheelRailContactModel::WheelKinematics kinematicsOf(int wheel, const VehicleState& vehicle,
                                                       const TrackState& track, double speed_mps,
@@ -139,6 +149,13 @@ class WheelRailContactModel {
                     double reference_gap_m, double static_penetration_m,
                     const WheelRailGeometry::PoseTrig& trig, WheelContact& contact) const;
 
+  // gamma of a patch from its ellipse and flexibilities, contact frame and running speed.
+  double creepDampingRate(const ContactGeometry& geometry, const ContactEllipse& ellipse,
+                          const Flexibilities& flexibilities, const Eigen::Vector3d& x_c,
+                          const Eigen::Vector3d& y_c, double running_speed_mps) const;
+  // Point compliance of the wheel (wheelset body) and the rail along d, at the patch's points.
+  double pointCompliance(const ContactGeometry& geometry, const Eigen::Vector3d& d) const;
+
   const VehicleModel& vehicle_;
   const TrackModel& track_;
   const WheelRailGeometry& geometry_;
@@ -149,6 +166,9 @@ class WheelRailContactModel {
   double shear_modulus_pa_;
   std::array<double, kWheels> reference_gap_m_{};
   std::array<double, kWheels> static_penetration_m_{};  ///< vertical, at the reference
+  /// The rail's point compliance (lateral, vertical 1/kg; torsion 1/(kg m^2)), the largest
+  /// over the wheels' positions in the moving window.
+  Eigen::Vector3d rail_compliance_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace vtd

@@ -100,6 +100,20 @@ class ZhaiIntegrator {
     return stabilityLimitOmega() / omega_max_rad_per_s;
   }
 
+  /// Spectral radius of the scheme's amplification matrix for x'' = -Omega^2 x - Gamma x' with
+  /// h = 1, i.e. Omega = omega dt and Gamma = gamma dt for a rate gamma = c / m (1/s).
+  static double spectralRadius(double omega_dt, double gamma_dt);
+
+  /// Largest time step at which an oscillator of frequency omega (rad/s) with the damping rate
+  /// gamma = c / m (1/s) is stable. Damping treated explicitly is what limits the step where a
+  /// stiff dashpot (the creep forces) acts on a small mass (the rail under the wheel):
+  /// for omega = 0 the limit is gamma dt <= 1.
+  static double stableTimeStep(double omega_rad_per_s, double gamma_per_s);
+
+  /// Largest damping rate gamma = c / m (1/s) stable at the step dt_s beside a frequency omega
+  /// (rad/s); 0 when omega dt alone is beyond the limit.
+  static double stableDampingRate(double omega_rad_per_s, double dt_s);
+
  private:
   double dt_;
 };
