@@ -17,6 +17,7 @@ find_package(catkin REQUIRED COMPONENTS roscpp rosbag std_msgs geometry_msgs std
   visualization_msgs tf2_ros message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
 find_package(benchmark QUIET)
 
 # The Python analysis package (src/vehicle_track_dynamics/), when present.
@@ -66,11 +67,12 @@ add_library(vehicle_track_dynamics_core
   src/core/coupling_iteration.cpp
   src/core/newmark_integrator.cpp
   src/core/step_limit.cpp
+  src/core/worker_team.cpp
   src/core/scenario.cpp
   src/core/simulation.cpp
 )
 target_include_directories(vehicle_track_dynamics_core PUBLIC include)
-target_link_libraries(vehicle_track_dynamics_core PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(vehicle_track_dynamics_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads)
 target_compile_definitions(vehicle_track_dynamics_core PUBLIC EIGEN_MPL2_ONLY)
 
 # ---------------------------------------------------------------------------
@@ -148,6 +150,7 @@ if(CATKIN_ENABLE_TESTING)
       test_track_model
       test_simulation
       test_step_limit
+      test_worker_team
       test_scenario
       test_allocation
       test_profile

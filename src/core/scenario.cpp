@@ -49,6 +49,7 @@ struct ScenarioFile {
   double forgetting_factor = PredictorSettings{}.forgetting_factor;
   bool robust_weights = PredictorSettings{}.robust_weights;
   bool stability_check = true;
+  int threads = 1;
   double output_rate_hz = 1000.0;
 };
 
@@ -115,6 +116,9 @@ const ParameterTable<ScenarioFile>& scenarioTable() {
     t.addFlag("solver.stability_check", &F::stability_check,
               "reject a Zhai time step above the stability limit (false: run it and let it "
               "diverge, for studying the instability)");
+    t.addCount("solver.threads", &F::threads, Range::closed(1.0, 4.0),
+               "threads that share the wheelsets' contact evaluation (results are bit-identical "
+               "to one thread)");
     t.addNumber("output.rate_hz", &F::output_rate_hz, "Hz", 1.0, Range::openClosed(0.0, 1e5),
                 "samples per second of simulated time in the CSV and the bag");
     return t;
@@ -296,6 +300,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   solver.predictor.forgetting_factor = file.forgetting_factor;
   solver.predictor.robust_weights = file.robust_weights;
   solver.stability_check = file.stability_check;
+  solver.threads = file.threads;
   errors.throwIfAny();
 
   // Stage 2: the model files it names (each reports its own problems).

@@ -1,6 +1,7 @@
 #include "vehicle_track_dynamics/core/simulation.hpp"
 
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <sstream>
 
@@ -64,7 +65,8 @@ Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario)
           scenario.solver.integrator == IntegratorKind::kZhai && scenario.solver.stability_check
               ? ZhaiIntegrator::stableDampingRate(models.track.highestNaturalFrequencyRadPerS(),
                                                   scenario.dt_s)
-              : std::numeric_limits<double>::infinity()) {
+              : std::numeric_limits<double>::infinity()),
+      team_(std::make_unique<WorkerTeam>(scenario.solver.threads)) {
   validate(scenario.solver.predictor);
   const VehicleModel& vehicle = models_.vehicle;
   const TrackModel& track = models_.track;
@@ -161,8 +163,37 @@ void Simulation::advanceKinematics(SimulationState& state) const {
 }
 
 void Simulation::evaluateContacts(SimulationState& state) const {
-  contact_.evaluateContacts(state.vehicle, state.track, scenario_.speed_mps, state.wheel_shapes,
-                            state.irregularity, state.contacts);
+  if (team_->size() == 1) {
+    contact_.evaluateContacts(state.vehicle, state.track, scenario_.speed_mps, state.wheel_shapes,
+                              state.irregularity, state.contacts);
+    return;
+  }
+  // A member's exception (a ModelError from the contact) is carried back to this thread.
+  // The rails' motion on this thread, which has just written the track state; the members read
+  // only these 8 sections, not the track's modal arrays.
+  struct Context {
+    const Simulation* simulation;
+    SimulationState* state;
+    RailMotionSet rails;
+    std::array<std::exception_ptr, vehicle_dof::kWheelsets> errors;
+  } context{this, &state, {}, {}};
+  contact_.railMotions(state.track, state.wheel_shapes, context.rails);
+  team_->run(
+      [](void* opaque, int member) {
+        Context& c = *static_cast<Context*>(opaque);
+        const SimulationState& s = *c.state;
+        try {
+          c.simulation->contact_.evaluateWheelsets(
+              s.vehicle, c.rails, c.simulation->scenario_.speed_mps, s.irregularity,
+              c.state->contacts, member, c.simulation->team_->size());
+        } catch (...) {
+          c.errors[member] = std::current_exception();
+        }
+      },
+      &context);
+  for (const std::exception_ptr& error : context.errors) {
+    if (error) std::rethrow_exception(error);
+  }
 }
 
 void Simulation::applyForces(const WheelContactSet& wheels, SimulationState& state) const {

@@ -333,20 +333,35 @@ void WheelRailContactModel::evaluateContacts(const VehicleState& vehicle, const 
                                              double speed_mps, const ModeShapes& wheel_shapes,
                                              const IrregularitySet& irregularity,
                                              WheelContactSet& contacts) const {
+  RailMotionSet rails;
+  railMotions(track, wheel_shapes, rails);
+  evaluateWheelsets(vehicle, rails, speed_mps, irregularity, contacts, 0, 1);
+}
+
+void WheelRailContactModel::railMotions(const TrackState& track, const ModeShapes& wheel_shapes,
+                                        RailMotionSet& rails) const {
+  for (int w = 0; w < vehicle_dof::kWheelsets; ++w) {
+    track_.railMotionPair(track, wheel_shapes.row(w), rails[2 * w], rails[2 * w + 1]);
+  }
+}
+
+void WheelRailContactModel::evaluateWheelsets(const VehicleState& vehicle,
+                                              const RailMotionSet& rails, double speed_mps,
+                                              const IrregularitySet& irregularity,
+                                              WheelContactSet& contacts, int first,
+                                              int stride) const {
   using namespace vehicle_dof;
-  for (int w = 0; w < kWheelsets; ++w) {
+  for (int w = first; w < kWheelsets; w += stride) {
     // The trig of the wheelset's roll and yaw, once for both wheels and all three uses
     // (kinematics, geometry, contact frame).
     WheelsetPose pose;
     pose.roll_rad = vehicle.x(index(wheelsetBody(w), kRoll));
     pose.yaw_rad = vehicle.x(index(wheelsetBody(w), kYaw));
     const WheelRailGeometry::PoseTrig trig = WheelRailGeometry::PoseTrig::of(pose);
-    std::array<RailSectionMotion, 2> rails;
-    track_.railMotionPair(track, wheel_shapes.row(w), rails[0], rails[1]);
     for (const WheelSide side : {WheelSide::kLeft, WheelSide::kRight}) {
       const int wheel = 2 * w + static_cast<int>(side);
-      const WheelKinematics k = kinematicsOf(wheel, vehicle, rails[static_cast<int>(side)],
-                                             speed_mps, irregularity, trig);
+      const WheelKinematics k =
+          kinematicsOf(wheel, vehicle, rails[wheel], speed_mps, irregularity, trig);
       wheelContact(side, k, reference_gap_m_[wheel], static_penetration_m_[wheel], trig,
                    contacts[wheel]);
     }

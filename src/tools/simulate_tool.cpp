@@ -128,6 +128,7 @@ std::string summaryJson(const Scenario& scenario, const Simulation& simulation,
     << ",\n";
   j << "  \"speed_kmh\": " << jsonNumber(scenario.speed_mps * 3.6) << ",\n";
   j << "  \"dt_s\": " << jsonNumber(scenario.dt_s) << ",\n";
+  j << "  \"threads\": " << simulation.threads() << ",\n";
   j << "  \"dt_auto\": " << (scenario.automatic_time_step ? "true" : "false") << ",\n";
   j << "  \"dt_stability_limit_s\": " << jsonNumber(scenario.step_limit_s) << ",\n";
   j << "  \"dt_stability_limit_by\": " << jsonString(scenario.step_limit_mechanism) << ",\n";

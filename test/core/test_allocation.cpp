@@ -37,7 +37,7 @@ TEST(Allocation, CountingHookSeesAllocations) {
 TEST(Allocation, SteppingLoopDoesNotAllocate) {
   // Every coupling method and both integrators, over the periodic profile irregularity.
   for (const char* solver :
-       {"method=direct", "method=wlse", "method=conventional", "integrator=newmark"}) {
+       {"method=direct", "method=wlse", "method=conventional", "integrator=newmark", "threads=2"}) {
     std::vector<std::string> overrides = {"speed_kmh=200", "solver.criterion=mixed",
                                           std::string("solver.") + solver};
     if (std::string(solver) == "integrator=newmark") overrides.push_back("solver.method=wlse");

@@ -32,6 +32,8 @@ struct SolverSettings {
   /// Reject a Zhai step above the stability limit, and stop a run whose creep damping exceeds
   /// it (false: run it and let it go wrong, for studying the instability).
   bool stability_check = true;
+  /// Threads for the wheelsets' contact evaluation, the caller's included (1: none started).
+  int threads = 1;
 };
 
 enum class IrregularityType { kNone, kPeriodic, kSpectrum, kFile };

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 
 #include "vehicle_track_dynamics/core/contact_geometry.hpp"
@@ -25,6 +26,7 @@
 #include "vehicle_track_dynamics/core/track_model.hpp"
 #include "vehicle_track_dynamics/core/vehicle_model.hpp"
 #include "vehicle_track_dynamics/core/wheel_rail_contact.hpp"
+#include "vehicle_track_dynamics/core/worker_team.hpp"
 #include "vehicle_track_dynamics/core/zhai_integrator.hpp"
 
 namespace vtd {
@@ -95,6 +97,8 @@ class Simulation {
   const Scenario& scenario() const { return scenario_; }
   const ScenarioModels& models() const { return models_; }
   double dt() const { return scenario_.dt_s; }
+  /// Threads that share the contact evaluation: solver.threads, at most the CPUs available.
+  int threads() const { return team_->size(); }
 
   /// Track coordinate of wheelset w (0-based, leading first).
   double wheelsetX(const SimulationState& state, int w) const {
@@ -133,6 +137,9 @@ class Simulation {
   /// The largest creep damping rate (1/s) stable at dt beside the track's highest frequency;
   /// infinite when not checked (Newmark, or solver.stability_check false).
   double stable_creep_damping_rate_per_s_;
+  /// solver.threads members share the wheelsets of evaluateContacts() (a resource, not state:
+  /// the results do not depend on it).
+  std::unique_ptr<WorkerTeam> team_;
   SimulationState initial_state_;
 };
 

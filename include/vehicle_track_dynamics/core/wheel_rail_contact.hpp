@@ -63,6 +63,7 @@ struct WheelContact {
   double vertical_force_n() const { return force_on_wheel_n.z(); }  ///< P
 };
 using WheelContactSet = std::array<WheelContact, kWheels>;
+using RailMotionSet = std::array<RailSectionMotion, kWheels>;
 
 /// Placement of the profiles from the vehicle and track data: r0, gauge, cant and the depth of
 /// the rail's twist centre (h_r); back-to-back distance and flange-back offset at their defaults.
@@ -95,6 +96,16 @@ class WheelRailContactModel {
   void evaluateContacts(const VehicleState& vehicle, const TrackState& track, double speed_mps,
                         const ModeShapes& wheel_shapes, const IrregularitySet& irregularity,
                         WheelContactSet& contacts) const;
+
+  /// The rails' motion under each wheel (rails[2 w + side]): the part of evaluateContacts() that
+  /// reads the track state.
+  void railMotions(const TrackState& track, const ModeShapes& wheel_shapes,
+                   RailMotionSet& rails) const;
+  /// The rest of evaluateContacts() for the wheelsets first, first + stride, ... only (both
+  /// wheels of each): wheelsets are independent, so threads may share them out.
+  void evaluateWheelsets(const VehicleState& vehicle, const RailMotionSet& rails, double speed_mps,
+                         const IrregularitySet& irregularity, WheelContactSet& contacts, int first,
+                         int stride) const;
 
   /// The force vectors of Eq. (7)-(10) and (17)-(18) from the wheels' forces and moments as they
   /// stand in `contacts` (the second half of evaluate()). The coupling iteration calls it with
