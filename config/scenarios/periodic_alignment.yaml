@@ -20,6 +20,5 @@ irregularity:
 solver:
   method: direct
   integrator: zhai
-  threads: 2               # the wheelsets' contact on two cores (the same bits as one)
 output:
   rate_hz: 1000
