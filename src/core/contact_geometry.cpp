@@ -1,8 +1,17 @@
 #include "vehicle_track_dynamics/core/contact_geometry.hpp"
 
+#include <unistd.h>
+
+#include <sys/stat.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "vehicle_track_dynamics/core/errors.hpp"
@@ -519,6 +528,153 @@ void WheelRailGeometry::tabulate(double lateral_range_m, double lateral_step_m,
     }
   }
   table_ = table;
+}
+
+namespace {
+
+// FNV-1a over bytes: the cache key of a table's inputs and the checksum of its contents.
+struct Fnv1a {
+  std::uint64_t hash = 0xcbf29ce484222325ull;
+  void add(const void* data, size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < size; ++i) hash = (hash ^ bytes[i]) * 0x100000001b3ull;
+  }
+  void add(double value) { add(&value, sizeof value); }
+  void add(const std::vector<double>& values) {
+    add(values.data(), values.size() * sizeof(double));
+  }
+  void add(const char* text) { add(text, std::strlen(text)); }
+};
+
+constexpr char kTableMagic[8] = {'V', 'T', 'D', 'C', 'T', 'A', 'B', '1'};
+// A table is valid for the search code that built it: any rebuild of this file is a new key.
+constexpr const char* kSearchBuild = __DATE__ " " __TIME__ " " __FILE__;
+
+struct TableFileHeader {
+  char magic[8];
+  std::uint64_t key;
+  std::int32_t lateral_count, roll_count;
+  double lateral_min, lateral_step, roll_min, roll_step;
+  std::uint64_t checksum;  // of contact_u then second_u
+};
+
+std::uint64_t checksumOf(const std::vector<double>& first, const std::vector<double>& second) {
+  Fnv1a sum;
+  sum.add(first);
+  sum.add(second);
+  return sum.hash;
+}
+
+// Every rebuild of the search makes a new key, so old tables pile up: keep the newest few.
+void pruneTableCache(const std::string& directory) {
+  constexpr size_t kKeptTables = 16;
+  std::error_code error;
+  std::vector<std::pair<std::filesystem::file_time_type, std::filesystem::path>> tables;
+  for (const auto& entry : std::filesystem::directory_iterator(directory, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("contact_table_", 0) != 0 || entry.path().extension() != ".bin") continue;
+    tables.emplace_back(entry.last_write_time(error), entry.path());
+  }
+  if (tables.size() <= kKeptTables) return;
+  std::sort(tables.begin(), tables.end());
+  for (size_t i = 0; i + kKeptTables < tables.size(); ++i)
+    std::filesystem::remove(tables[i].second, error);
+}
+
+}  // namespace
+
+std::string defaultTableCacheDirectory() {
+  if (const char* own = std::getenv("VTD_CACHE_DIR")) return own;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0')
+    return std::string(xdg) + "/vehicle_track_dynamics";
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0')
+    return std::string(home) + "/.cache/vehicle_track_dynamics";
+  return "";
+}
+
+WheelRailGeometry::TableSource WheelRailGeometry::tabulateCached(const std::string& directory) {
+  constexpr double kLateralRange = 0.020, kLateralStep = 1e-4;
+  constexpr double kRollRange = 0.008, kRollStep = 1.25e-4;
+  Fnv1a key;
+  key.add(kSearchBuild);
+  for (const double v : {kLateralRange, kLateralStep, kRollRange, kRollStep}) key.add(v);
+  const WheelRailPairSettings& p = settings_;
+  for (const double v :
+       {p.nominal_wheel_radius_m, p.back_to_back_m, p.gauge_m, p.gauge_depth_m, p.rail_inclination,
+        p.rail_twist_centre_depth_m, p.flange_back_from_taping_line_m, p.second_branch_window_m,
+        p.second_branch_table_window_m})
+    key.add(v);
+  for (const Profile* profile : {&wheel_, &rail_}) {
+    key.add(profile->pointsY());
+    key.add(profile->pointsZ());
+    key.add(profile->minY());
+    key.add(profile->maxY());
+  }
+  char name[64];
+  std::snprintf(name, sizeof name, "/contact_table_%016llx.bin",
+                static_cast<unsigned long long>(key.hash));
+  const std::string path = directory.empty() ? "" : directory + name;
+
+  if (!path.empty()) {
+    std::ifstream in(path, std::ios::binary);
+    TableFileHeader header{};
+    if (in.read(reinterpret_cast<char*>(&header), sizeof header) &&
+        std::memcmp(header.magic, kTableMagic, sizeof kTableMagic) == 0 && header.key == key.hash &&
+        header.lateral_count > 1 && header.roll_count > 1 && header.lateral_count < 100000 &&
+        header.roll_count < 100000) {
+      auto table = std::make_shared<Table>();
+      table->lateral_count = header.lateral_count;
+      table->roll_count = header.roll_count;
+      table->lateral_min = header.lateral_min;
+      table->lateral_step = header.lateral_step;
+      table->roll_min = header.roll_min;
+      table->roll_step = header.roll_step;
+      const size_t nodes = static_cast<size_t>(header.lateral_count) * header.roll_count;
+      table->contact_u.resize(nodes);
+      table->second_u.resize(nodes);
+      const auto bytes = static_cast<std::streamsize>(nodes * sizeof(double));
+      if (in.read(reinterpret_cast<char*>(table->contact_u.data()), bytes) &&
+          in.read(reinterpret_cast<char*>(table->second_u.data()), bytes) &&
+          in.peek() == std::char_traits<char>::eof() &&
+          checksumOf(table->contact_u, table->second_u) == header.checksum) {
+        table_ = table;
+        return TableSource::kCache;
+      }
+    }
+  }
+
+  tabulate(kLateralRange, kLateralStep, kRollRange, kRollStep);
+  if (path.empty()) return TableSource::kBuilt;
+  // Written to a private name and renamed, so that a reader never sees half a file.
+  const std::string parent = directory.substr(0, directory.find_last_of('/'));
+  if (!parent.empty()) ::mkdir(parent.c_str(), 0755);
+  ::mkdir(directory.c_str(), 0755);
+  const std::string temporary = path + "." + std::to_string(::getpid()) + ".tmp";
+  TableFileHeader header{};
+  std::memcpy(header.magic, kTableMagic, sizeof kTableMagic);
+  header.key = key.hash;
+  header.lateral_count = table_->lateral_count;
+  header.roll_count = table_->roll_count;
+  header.lateral_min = table_->lateral_min;
+  header.lateral_step = table_->lateral_step;
+  header.roll_min = table_->roll_min;
+  header.roll_step = table_->roll_step;
+  header.checksum = checksumOf(table_->contact_u, table_->second_u);
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    const auto bytes = static_cast<std::streamsize>(table_->contact_u.size() * sizeof(double));
+    out.write(reinterpret_cast<const char*>(&header), sizeof header);
+    out.write(reinterpret_cast<const char*>(table_->contact_u.data()), bytes);
+    out.write(reinterpret_cast<const char*>(table_->second_u.data()), bytes);
+    out.close();
+    if (!out) {
+      std::remove(temporary.c_str());
+      return TableSource::kBuilt;
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) std::remove(temporary.c_str());
+  pruneTableCache(directory);
+  return TableSource::kBuilt;
 }
 
 ContactGeometry WheelRailGeometry::lookup(WheelSide side, const WheelsetPose& wheelset_in,

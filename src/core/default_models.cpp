@@ -8,7 +8,7 @@ DefaultModels::DefaultModels(const std::string& package_dir)
       geometry(Profile::load(package_dir + "/config/profiles/s1002_wheel.csv", ProfileKind::kWheel),
                Profile::load(package_dir + "/config/profiles/uic60_rail.csv", ProfileKind::kRail),
                wheelRailPairSettings(vehicle.parameters(), track.parameters())) {
-  geometry.tabulate();
+  geometry.tabulateCached(defaultTableCacheDirectory());
 }
 
 }  // namespace vtd

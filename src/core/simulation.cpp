@@ -18,7 +18,7 @@ WheelRailGeometry tabulatedGeometry(const Scenario& scenario, const VehicleModel
   WheelRailGeometry geometry(Profile::load(scenario.wheel_profile_file, ProfileKind::kWheel),
                              Profile::load(scenario.rail_profile_file, ProfileKind::kRail),
                              wheelRailPairSettings(vehicle.parameters(), track.parameters()));
-  geometry.tabulate();
+  geometry.tabulateCached(defaultTableCacheDirectory());
   return geometry;
 }
 

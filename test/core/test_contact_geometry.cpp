@@ -3,8 +3,13 @@
 // fast path against the online search.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <random>
 
 #include "vehicle_track_dynamics/core/contact_geometry.hpp"
 #include "vehicle_track_dynamics/validation/table_check.hpp"
@@ -235,6 +240,84 @@ TEST(ContactGeometry, TableAgreesWithOnlineSearch) {
   EXPECT_LT(agreement.worst_gap_m, 1e-6);
   EXPECT_LT(agreement.worst_relative_angle, 0.005);
   EXPECT_LT(agreement.worst_relative_radius, 0.005);
+}
+
+WheelRailGeometry s1002Untabulated(const WheelRailPairSettings& settings = {}) {
+  return WheelRailGeometry(Profile::load(kProfiles + "/s1002_wheel.csv", ProfileKind::kWheel),
+                           Profile::load(kProfiles + "/uic60_rail.csv", ProfileKind::kRail),
+                           settings);
+}
+
+std::vector<std::filesystem::path> filesIn(const std::filesystem::path& directory) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(directory))
+    files.push_back(entry.path());
+  return files;
+}
+
+TEST(ContactTableCache, LoadsBitForBitTheTableTabulateBuilds) {
+  const std::filesystem::path directory = std::filesystem::path(::testing::TempDir()) /
+                                          ("vtd_table_cache_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(directory);
+  WheelRailGeometry built = s1002Untabulated(), loaded = s1002Untabulated();
+  EXPECT_EQ(built.tabulateCached(directory), WheelRailGeometry::TableSource::kBuilt);
+  EXPECT_EQ(loaded.tabulateCached(directory), WheelRailGeometry::TableSource::kCache);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> lateral(-0.012, 0.012), roll(-0.006, 0.006),
+      rail(-1e-3, 1e-3);
+  for (int k = 0; k < 500; ++k) {
+    WheelsetPose pose;
+    pose.lateral_m = lateral(random);
+    pose.roll_rad = roll(random);
+    pose.yaw_rad = 0.1 * roll(random);
+    RailPose rail_pose;
+    rail_pose.lateral_m = rail(random);
+    rail_pose.vertical_m = rail(random);
+    for (const WheelSide side : {WheelSide::kLeft, WheelSide::kRight}) {
+      const ContactGeometry reference = s1002().lookup(side, pose, rail_pose);
+      const ContactGeometry cached = loaded.lookup(side, pose, rail_pose);
+      ASSERT_EQ(reference.wheel_profile_y_m, cached.wheel_profile_y_m) << k;
+      ASSERT_EQ(reference.vertical_gap_m, cached.vertical_gap_m) << k;
+    }
+  }
+  // Other inputs have another key: a wider gauge is not served the standard gauge's table.
+  WheelRailPairSettings wide;
+  wide.gauge_m = 1.445;
+  WheelRailGeometry other = s1002Untabulated(wide);
+  EXPECT_EQ(other.tabulateCached(directory), WheelRailGeometry::TableSource::kBuilt);
+  EXPECT_EQ(filesIn(directory).size(), 2u);
+  std::filesystem::remove_all(directory);
+}
+
+TEST(ContactTableCache, ADamagedFileIsRebuiltAndReplacedAndNoCacheOnlyCostsTheBuild) {
+  const std::filesystem::path directory = std::filesystem::path(::testing::TempDir()) /
+                                          ("vtd_table_damage_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(directory);
+  WheelRailGeometry first = s1002Untabulated();
+  ASSERT_EQ(first.tabulateCached(directory), WheelRailGeometry::TableSource::kBuilt);
+  ASSERT_EQ(filesIn(directory).size(), 1u);
+  const std::filesystem::path file = filesIn(directory).front();
+  {
+    std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(4096);
+    const char byte = static_cast<char>(f.get());
+    f.seekp(4096);
+    f.put(static_cast<char>(byte ^ 0x5a));  // one bit pattern changed inside the table
+  }
+  WheelRailGeometry flipped = s1002Untabulated(), reread = s1002Untabulated();
+  EXPECT_EQ(flipped.tabulateCached(directory), WheelRailGeometry::TableSource::kBuilt);
+  EXPECT_EQ(reread.tabulateCached(directory), WheelRailGeometry::TableSource::kCache);
+  std::filesystem::resize_file(file, 100);
+  WheelRailGeometry truncated = s1002Untabulated();
+  EXPECT_EQ(truncated.tabulateCached(directory), WheelRailGeometry::TableSource::kBuilt);
+  EXPECT_EQ(filesIn(directory).size(), 1u);  // no temporary left behind
+  // No cache, or one that cannot be made: the table is built and works.
+  WheelRailGeometry none = s1002Untabulated(), unmakeable = s1002Untabulated();
+  EXPECT_EQ(none.tabulateCached(""), WheelRailGeometry::TableSource::kBuilt);
+  EXPECT_EQ(unmakeable.tabulateCached((directory / "a" / "b" / "c").string()),
+            WheelRailGeometry::TableSource::kBuilt);
+  EXPECT_TRUE(unmakeable.tabulated());
+  std::filesystem::remove_all(directory);
 }
 
 }  // namespace

@@ -100,6 +100,10 @@ struct RigidWheelsetContact {
   double rollingRadiusDifference() const { return left.rolling_radius_m - right.rolling_radius_m; }
 };
 
+/// The contact-table cache: $VTD_CACHE_DIR if set (empty: no cache), else
+/// $XDG_CACHE_HOME/vehicle_track_dynamics, else $HOME/.cache/vehicle_track_dynamics.
+std::string defaultTableCacheDirectory();
+
 /// Geometry of one wheel/rail profile pair on a track. Immutable after construction.
 class WheelRailGeometry {
  public:
@@ -136,6 +140,15 @@ class WheelRailGeometry {
   void tabulate(double lateral_range_m = 0.020, double lateral_step_m = 1e-4,
                 double roll_range_rad = 0.008, double roll_step_rad = 1.25e-4);
   bool tabulated() const { return table_ != nullptr; }
+
+  /// Where tabulateCached() took its table from.
+  enum class TableSource { kBuilt, kCache };
+  /// tabulate() with its default ranges, through a cache in `directory`: the table is read from
+  /// contact_table_<key>.bin there when one for these inputs exists and checks out (the key
+  /// hashes the profiles' points, the pair settings, the ranges and this build of the search),
+  /// and is written there after it is built otherwise. An empty or unusable directory only
+  /// costs the build; the table is the same either way.
+  TableSource tabulateCached(const std::string& directory);
 
   /// Both wheels in contact on undisplaced rails at lateral displacement y and yaw.
   RigidWheelsetContact solveRigid(double lateral_m, double yaw_rad = 0.0) const;
