@@ -168,9 +168,9 @@ void Simulation::evaluateContacts(SimulationState& state) const {
                               state.irregularity, state.contacts);
     return;
   }
-  // A member's exception (a ModelError from the contact) is carried back to this thread.
-  // The rails' motion on this thread, which has just written the track state; the members read
-  // only these 8 sections, not the track's modal arrays.
+  // The rails' motion is read here, on the thread that has just written the track state, so the
+  // members read only these 8 sections and not the track's modal arrays. A member's exception
+  // (a ModelError from the contact) is carried back to this thread.
   struct Context {
     const Simulation* simulation;
     SimulationState* state;

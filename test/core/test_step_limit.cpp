@@ -24,6 +24,8 @@ namespace {
 // wheel, and 1 % of each car-body acceleration's largest value.
 constexpr double kForceToleranceN = 25.0;
 constexpr double kAccelerationTolerance = 0.01;
+// Below this an acceleration is round-off (the profile case's lateral one), held to the floor.
+constexpr double kAccelerationFloor = 1e-6;  // m/s^2
 constexpr double kSamplePeriodS = 1e-3;
 
 struct Sample {
@@ -60,8 +62,9 @@ std::vector<Sample> sampledRun(const std::string& name, const std::vector<std::s
 }
 
 struct Difference {
-  double force_n = 0.0;               ///< max abs over every wheel's Q and P
-  double lateral_acceleration = 0.0;  ///< max abs, over the reference's max abs
+  double force_n = 0.0;  ///< max abs over every wheel's Q and P
+  double lateral_acceleration =
+      0.0;  ///< max abs over the reference's max abs (at least 1e-4 m/s^2)
   double vertical_acceleration = 0.0;
 };
 
@@ -80,8 +83,9 @@ Difference difference(const std::vector<Sample>& reference, const std::vector<Sa
     diff_az = std::max(diff_az,
                        std::abs(run[k].vertical_acceleration - reference[k].vertical_acceleration));
   }
-  d.lateral_acceleration = diff_ay / std::max(max_ay, 1e-12);
-  d.vertical_acceleration = diff_az / std::max(max_az, 1e-12);
+  // As a fraction of the tolerance's allowance, so that 1 is the limit either way.
+  d.lateral_acceleration = diff_ay / std::max(max_ay, kAccelerationFloor / kAccelerationTolerance);
+  d.vertical_acceleration = diff_az / std::max(max_az, kAccelerationFloor / kAccelerationTolerance);
   return d;
 }
 
