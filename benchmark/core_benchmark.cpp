@@ -8,6 +8,7 @@
 #include "vehicle_track_dynamics/core/simulation.hpp"
 #include "vehicle_track_dynamics/core/track_model.hpp"
 #include "vehicle_track_dynamics/core/vehicle_model.hpp"
+#include "vehicle_track_dynamics/core/worker_team.hpp"
 
 namespace {
 
@@ -180,6 +181,19 @@ void BM_CoupledStepIrregular(benchmark::State& bench) {
   timeStepsFrom(bench, simulation, warm, state);
 }
 BENCHMARK(BM_CoupledStepIrregular)->Unit(benchmark::kMicrosecond);
+
+// The hand-off of one empty job to a team of two (solver.threads = 2): what a step pays for
+// sharing its contact, before any of the work.
+void BM_WorkerTeamHandOff(benchmark::State& bench) {
+  WorkerTeam team(2);
+  std::array<int, 2> runs{};  // one slot per member
+  for (auto _ : bench) {
+    team.run([](void* context, int member) { ++static_cast<int*>(context)[member]; }, runs.data());
+    benchmark::DoNotOptimize(runs);
+  }
+  bench.counters["members"] = team.size();
+}
+BENCHMARK(BM_WorkerTeamHandOff)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
