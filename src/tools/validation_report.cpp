@@ -11,6 +11,7 @@
 #include "vehicle_track_dynamics/core/default_models.hpp"
 #include "vehicle_track_dynamics/core/errors.hpp"
 #include "vehicle_track_dynamics/core/simulation.hpp"
+#include "vehicle_track_dynamics/core/step_limit.hpp"
 #include "vehicle_track_dynamics/validation/discrete_support_beam.hpp"
 #include "vehicle_track_dynamics/validation/fastsim_study.hpp"
 #include "vehicle_track_dynamics/validation/table_check.hpp"
@@ -319,6 +320,33 @@ void coupledSection() {
     std::cout << "| " << speed << " | " << fmt("%.1f", sum / samples) << " | " << fmt("%.1f", low)
               << " | " << fmt("%.1f", high) << " | " << fmt("%.4f", deflection / samples * 1e3)
               << " |\n";
+  }
+  std::cout << "\n";
+
+  // The time step's limit with the creep forces (MODEL.md 4.1), as validation computes it.
+  std::cout
+      << "### Time-step limit: the creep forces' damping on the rail\n\n"
+         "Zhai's scheme treats the creep forces' damping explicitly: stable for "
+         "gamma dt <= 1 - (omega dt)^2 / 4 with gamma = c / m of the creep dashpot on the "
+         "rail's point mass and omega the track's highest frequency (closed form, test "
+         "`DampedStabilityBoundaryIsTheClosedForm`). Tests "
+         "`StepLimit.SeparatesStableFromUnstableSteps*` run the short paper scenarios one "
+         "output sample step below the estimate (within 25 N of the 1e-5 s reference) and "
+         "8 % above it (off by more than 1 kN). Static loads; `dt_s: auto` takes the limit at "
+      << fmt("%.2f", kAutoStepLoadFactor) << " times them and " << fmt("%.2f", kAutoStepMargin)
+      << " of that, on the 1 kHz output grid.\n\n"
+         "| speed (km/h) | creep damping rate c/m (1/s) | limit of the frequencies alone (s) "
+         "| limit with the creep damping (s) | dt_s: auto (s) |\n|---|---|---|---|---|\n";
+  const WheelRailContactModel contact(models.vehicle, models.track, models.geometry,
+                                      wheelRailContactSettings(models.track.parameters()));
+  for (const double speed : {100.0, 200.0, 300.0}) {
+    const StepLimits limits =
+        zhaiStepLimits(models.vehicle, models.track, contact, speed / 3.6, 1.0);
+    const StepLimits loaded =
+        zhaiStepLimits(models.vehicle, models.track, contact, speed / 3.6, kAutoStepLoadFactor);
+    std::cout << "| " << speed << " | " << fmt("%.0f", limits.creep_damping_rate_per_s) << " | "
+              << fmt("%.3e", limits.frequency_limit_s) << " | " << fmt("%.3e", limits.limit_s)
+              << " | " << fmt("%.3e", automaticTimeStep(loaded.limit_s, 1000.0)) << " |\n";
   }
   std::cout << "\n";
 }
