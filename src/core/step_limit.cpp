@@ -43,11 +43,9 @@ StepLimits zhaiStepLimits(const VehicleModel& vehicle, const TrackModel& track,
   // The creep dashpot over the rigid wheelset's lateral positions, tread to flange: 0.5 mm
   // steps, both wheels, each loaded so that its vertical force is the factored static load.
   const WheelRailGeometry& geometry = contact.geometry();
-  const auto& loads = vehicle.staticWheelLoads();
-  const double static_load =
-      std::max_element(loads.begin(), loads.end(), [](const auto& a, const auto& b) {
-        return a.left_n < b.left_n;
-      })->left_n;
+  double static_load = 0.0;  // the heaviest wheel's
+  for (const auto& pair : vehicle.staticWheelLoads())
+    static_load = std::max({static_load, pair.left_n, pair.right_n});
   constexpr double kLateralRangeM = 0.010;
   constexpr int kSteps = 40;
   for (int i = 0; i <= kSteps; ++i) {
