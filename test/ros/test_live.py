@@ -152,6 +152,15 @@ class LiveNodeTest(unittest.TestCase):
         self.assertLess(min(after), 0.05, "time did not return to zero: %s" % after[:5])
         self.assertLess(min(after), resumed_to)
 
+    def test_7_automatic_time_step(self):
+        # ~dt_s: auto reaches the scenario: the step is above the paper's 1e-5 s, below the
+        # creep-damping limit at 100 km/h (3.06e-5 s), and on the 1 ms output grid.
+        self.assertTrue(self.solver.wait(5))
+        dt = self.solver.latest().time_step_s
+        self.assertGreater(dt, 1e-5)
+        self.assertLess(dt, 3.06e-5)
+        self.assertAlmostEqual(1e-3 / dt, round(1e-3 / dt), delta=1e-6)
+
 
 if __name__ == "__main__":
     if "--tracking-only" in sys.argv:
