@@ -593,11 +593,11 @@ std::string defaultTableCacheDirectory() {
 }
 
 WheelRailGeometry::TableSource WheelRailGeometry::tabulateCached(const std::string& directory) {
-  constexpr double kLateralRange = 0.020, kLateralStep = 1e-4;
-  constexpr double kRollRange = 0.008, kRollStep = 1.25e-4;
   Fnv1a key;
   key.add(kSearchBuild);
-  for (const double v : {kLateralRange, kLateralStep, kRollRange, kRollStep}) key.add(v);
+  for (const double v :
+       {kTableLateralRangeM, kTableLateralStepM, kTableRollRangeRad, kTableRollStepRad})
+    key.add(v);
   const WheelRailPairSettings& p = settings_;
   for (const double v :
        {p.nominal_wheel_radius_m, p.back_to_back_m, p.gauge_m, p.gauge_depth_m, p.rail_inclination,
@@ -643,7 +643,7 @@ WheelRailGeometry::TableSource WheelRailGeometry::tabulateCached(const std::stri
     }
   }
 
-  tabulate(kLateralRange, kLateralStep, kRollRange, kRollStep);
+  tabulate();
   if (path.empty()) return TableSource::kBuilt;
   // Written to a private name and renamed, so that a reader never sees half a file.
   const std::string parent = directory.substr(0, directory.find_last_of('/'));

@@ -66,6 +66,21 @@ WheelRailContactModel::WheelRailContactModel(const VehicleModel& vehicle, const 
   }
 }
 
+ContactEllipse WheelRailContactModel::hertzEllipse(const ContactGeometry& g,
+                                                   double normal_force_n) const {
+  // From the principal curvatures: the wheel's circumferential curvature on a surface of
+  // revolution is cos(profile angle) / r; the rail is straight along the track.
+  ContactCurvatures curvatures;
+  curvatures.wheel_longitudinal_per_m =
+      std::cos(std::atan(g.wheel_profile_slope)) / g.rolling_radius_m;
+  curvatures.wheel_lateral_per_m = g.wheel_lateral_curvature_per_m;
+  curvatures.rail_longitudinal_per_m = 0.0;
+  curvatures.rail_lateral_per_m = g.rail_lateral_curvature_per_m;
+  const HertzContact hertz =
+      hertz_.evaluate(curvatures, normal_force_n, settings_.material, settings_.material);
+  return {hertz.a_m, hertz.b_m};
+}
+
 double WheelRailContactModel::pointCompliance(const ContactGeometry& g,
                                               const Eigen::Vector3d& d) const {
   // Rail: its twist centre moves laterally, vertically and rolls; the point is p from there.
@@ -95,14 +110,7 @@ double WheelRailContactModel::creepDampingRate(
 double WheelRailContactModel::creepDampingRate(const ContactGeometry& g, double normal_force_n,
                                                double speed_mps) const {
   if (!(normal_force_n > 0.0)) return 0.0;
-  ContactCurvatures curvatures;
-  curvatures.wheel_longitudinal_per_m =
-      std::cos(std::atan(g.wheel_profile_slope)) / g.rolling_radius_m;
-  curvatures.wheel_lateral_per_m = g.wheel_lateral_curvature_per_m;
-  curvatures.rail_lateral_per_m = g.rail_lateral_curvature_per_m;
-  const HertzContact hertz =
-      hertz_.evaluate(curvatures, normal_force_n, settings_.material, settings_.material);
-  const ContactEllipse ellipse{hertz.a_m, hertz.b_m};
+  const ContactEllipse ellipse = hertzEllipse(g, normal_force_n);
   const Flexibilities flexibilities = kalkerFlexibilitiesClamped(
       ellipse, shear_modulus_pa_, settings_.material.poisson_ratio, nullptr);
   const Eigen::Vector3d axle = Eigen::Vector3d::UnitY();
@@ -246,18 +254,8 @@ void WheelRailContactModel::patchContact(const ContactGeometry& geometry, const 
   c.creepages.lateral = slip.dot(y_c) / running_speed;
   c.creepages.spin_per_m = relative_spin.dot(z_c) / running_speed;
 
-  // Contact ellipse from the principal curvatures (the wheel's circumferential curvature on a
-  // surface of revolution is cos(profile angle) / r), then FASTSIM.
-  const double profile_angle = std::atan(g.wheel_profile_slope);
-  ContactCurvatures curvatures;
-  curvatures.wheel_longitudinal_per_m = std::cos(profile_angle) / g.rolling_radius_m;
-  curvatures.wheel_lateral_per_m = g.wheel_lateral_curvature_per_m;
-  curvatures.rail_longitudinal_per_m = 0.0;
-  curvatures.rail_lateral_per_m = g.rail_lateral_curvature_per_m;
-  const HertzContact hertz =
-      hertz_.evaluate(curvatures, c.normal_force_n, settings_.material, settings_.material);
-  c.ellipse.a_m = hertz.a_m;
-  c.ellipse.b_m = hertz.b_m;
+  // Contact ellipse, then FASTSIM.
+  c.ellipse = hertzEllipse(g, c.normal_force_n);
   const Flexibilities flexibilities = kalkerFlexibilitiesClamped(
       c.ellipse, shear_modulus_pa_, settings_.material.poisson_ratio, &c.coefficients_clamped);
   c.creep_forces = fastsim_.evaluate(c.ellipse, c.normal_force_n, c.creepages,

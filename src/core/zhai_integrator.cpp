@@ -27,18 +27,23 @@ double amplificationRadius(double omega, double gamma) {
 
 constexpr double kRadiusTolerance = 1e-12;
 
+/// The boundary between `stable` and `unstable` (stable(stable) holds, stable(unstable) does
+/// not), by bisection to a relative width of 1e-12; returns the stable end.
+template <class IsStable>
+double stabilityBoundary(double stable, double unstable, const IsStable& is_stable) {
+  for (int i = 0; i < 200 && unstable - stable > 1e-12 * unstable; ++i) {
+    const double mid = 0.5 * (stable + unstable);
+    (is_stable(mid) ? stable : unstable) = mid;
+  }
+  return stable;
+}
+
 }  // namespace
 
 double ZhaiIntegrator::stabilityLimitOmega() {
-  static const double limit = [] {
-    double stable = 1e-3;
-    double unstable = 4.0;
-    for (int i = 0; i < 200 && unstable - stable > 1e-12; ++i) {
-      const double mid = 0.5 * (stable + unstable);
-      (amplificationRadius(mid, 0.0) <= 1.0 + kRadiusTolerance ? stable : unstable) = mid;
-    }
-    return stable;
-  }();
+  static const double limit = stabilityBoundary(1e-3, 4.0, [](double omega) {
+    return amplificationRadius(omega, 0.0) <= 1.0 + kRadiusTolerance;
+  });
   return limit;
 }
 
@@ -51,27 +56,21 @@ double ZhaiIntegrator::stableTimeStep(double omega_rad_per_s, double gamma_per_s
   // beyond the undamped or the pure-damping limit, whichever is smaller.
   const double rate = std::max(omega_rad_per_s, gamma_per_s);
   if (!(rate > 0.0)) return std::numeric_limits<double>::infinity();
-  double stable = 1e-6 / rate;
-  double unstable = 4.0 / rate;
-  for (int i = 0; i < 200 && unstable - stable > 1e-12 * unstable; ++i) {
-    const double mid = 0.5 * (stable + unstable);
-    const bool ok =
-        amplificationRadius(omega_rad_per_s * mid, gamma_per_s * mid) <= 1.0 + kRadiusTolerance;
-    (ok ? stable : unstable) = mid;
-  }
-  return stable;
+  return stabilityBoundary(1e-6 / rate, 4.0 / rate, [&](double dt) {
+    return amplificationRadius(omega_rad_per_s * dt, gamma_per_s * dt) <= 1.0 + kRadiusTolerance;
+  });
 }
 
 double ZhaiIntegrator::stableDampingRate(double omega_rad_per_s, double dt_s) {
   const double omega_dt = omega_rad_per_s * dt_s;
   if (amplificationRadius(omega_dt, 0.0) > 1.0 + kRadiusTolerance) return 0.0;
-  double stable = 0.0;
-  double unstable = 4.0;  // gamma dt beyond the pure-damping limit of 1
-  for (int i = 0; i < 200 && unstable - stable > 1e-12; ++i) {
-    const double mid = 0.5 * (stable + unstable);
-    (amplificationRadius(omega_dt, mid) <= 1.0 + kRadiusTolerance ? stable : unstable) = mid;
-  }
-  return stable / dt_s;
+  // From no damping up to 4, beyond the pure-damping limit gamma dt = 1.
+  return stabilityBoundary(0.0, 4.0,
+                           [&](double gamma_dt) {
+                             return amplificationRadius(omega_dt, gamma_dt) <=
+                                    1.0 + kRadiusTolerance;
+                           }) /
+         dt_s;
 }
 
 }  // namespace vtd

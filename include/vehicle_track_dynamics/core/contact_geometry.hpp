@@ -137,8 +137,12 @@ class WheelRailGeometry {
 
   /// Builds the table for lookup(): lateral range +/- lateral_range_m with step lateral_step_m,
   /// roll range +/- roll_range_rad with step roll_step_rad.
-  void tabulate(double lateral_range_m = 0.020, double lateral_step_m = 1e-4,
-                double roll_range_rad = 0.008, double roll_step_rad = 1.25e-4);
+  static constexpr double kTableLateralRangeM = 0.020, kTableLateralStepM = 1e-4;
+  static constexpr double kTableRollRangeRad = 0.008, kTableRollStepRad = 1.25e-4;
+  void tabulate(double lateral_range_m = kTableLateralRangeM,
+                double lateral_step_m = kTableLateralStepM,
+                double roll_range_rad = kTableRollRangeRad,
+                double roll_step_rad = kTableRollStepRad);
   bool tabulated() const { return table_ != nullptr; }
 
   /// Where tabulateCached() took its table from.

@@ -160,6 +160,8 @@ class WheelRailContactModel {
                     double reference_gap_m, double static_penetration_m,
                     const WheelRailGeometry::PoseTrig& trig, WheelContact& contact) const;
 
+  // The Hertz ellipse of a patch at `geometry` under the normal force normal_force_n.
+  ContactEllipse hertzEllipse(const ContactGeometry& geometry, double normal_force_n) const;
   // gamma of a patch from its ellipse and flexibilities, contact frame and running speed.
   double creepDampingRate(const ContactGeometry& geometry, const ContactEllipse& ellipse,
                           const Flexibilities& flexibilities, const Eigen::Vector3d& x_c,
