@@ -13,6 +13,25 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-error=maybe-uninitialized)
 endif()
 
+# Instruction set: x86-64-v3 (AVX2, FMA) where the building machine has it, as the binaries run
+# where they are built; VTD_TARGET_ARCH=baseline builds for any x86-64 (e.g. for a binary
+# package), and any other value is passed to -march as it is. No contraction into fused
+# multiply-adds: a*b + c*d rounds alike for either order, which keeps the mirror symmetry of the
+# two wheels and the symmetry of the assembled matrices exact, as on the baseline.
+set(VTD_TARGET_ARCH "auto" CACHE STRING "auto (x86-64-v3 if this machine has it), baseline, or a -march value")
+if(VTD_TARGET_ARCH STREQUAL "auto")
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v3")
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"x86-64-v3\") ? 0 : 1; }"
+    VTD_HOST_HAS_X86_64_V3)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(VTD_HOST_HAS_X86_64_V3)
+    add_compile_options(-march=x86-64-v3 -ffp-contract=off)
+  endif()
+elseif(NOT VTD_TARGET_ARCH STREQUAL "baseline")
+  add_compile_options(-march=${VTD_TARGET_ARCH} -ffp-contract=off)
+endif()
+
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag std_msgs geometry_msgs std_srvs
   visualization_msgs tf2_ros message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)

@@ -39,6 +39,11 @@ constexpr double kParabolaStep = 20e-6;    // m
 constexpr int kMaxCoarseSamples = 1024;
 // How far below the parabola through three coarse samples a refined minimum may lie (m).
 constexpr double kParabolaMargin = 5e-6;
+// Newton's search for a branch's minimum: its step limit, and the step below which it has
+// converged (a tenth of the Brent tolerance, with quadratic convergence far below it).
+constexpr int kMaxNewtonSteps = 6;
+constexpr double kNewtonConverged = 1e-8;  // m
+constexpr double kNoStep = std::numeric_limits<double>::quiet_NaN();
 
 WheelsetPose mirrored(WheelsetPose pose) {
   pose.lateral_m = -pose.lateral_m;
@@ -298,31 +303,55 @@ double WheelRailGeometry::gapAt(double u, const Axle& axle, const RailPose& rail
   return gapAt(u, axle, rail, wheel_.sample(u));
 }
 
-double WheelRailGeometry::newtonRefine(double u, const Axle& axle, const RailPose& rail,
-                                       const ProfileSample* wheel_at_u) const {
+double WheelRailGeometry::newtonStep(double u, const Axle& axle, const RailPose& rail,
+                                     const ProfileSample& wheel) const {
   // Newton on dg/du = 0 with g(u) = P_z(u) - Z_rail(P_y(u)), derivatives from the profile
   // splines: P'(u) = -axle + z_w' down, P'' = z_w'' down (the locus at zero yaw), and the rail's
-  // Z'(Y), Z''(Y) from its parametric form Y(s), Z(s). Two steps from the interpolated point.
+  // Z'(Y), Z''(Y) from its parametric form Y(s), Z(s).
   const double cr = axle.rail_cos, sr = axle.rail_sin;
+  double y, z;
+  locusPointYZ(u, axle, wheel, y, z);
+  double s = 0.0;
+  ProfileSample head;
+  if (!std::isfinite(railHeightAt(y, axle, rail, s, head))) return kNoStep;
+  const double dy_ds = -cr - head.slope * sr;
+  const double rail_slope = (-sr + head.slope * cr) / dy_ds;
+  const double rail_curvature = -head.second_derivative / (dy_ds * dy_ds * dy_ds);
+  const Eigen::Vector3d dp = -axle.axle + wheel.slope * axle.down;
+  const Eigen::Vector3d ddp = wheel.second_derivative * axle.down;
+  const double first = dp.z() - rail_slope * dp.y();
+  const double second = ddp.z() - rail_curvature * dp.y() * dp.y() - rail_slope * ddp.y();
+  if (!(second > 0.0)) return kNoStep;
+  return -first / second;
+}
+
+double WheelRailGeometry::newtonRefine(double u, const Axle& axle, const RailPose& rail,
+                                       const ProfileSample* wheel_at_u) const {
+  // Two steps from the interpolated point.
   for (int iteration = 0; iteration < 2; ++iteration) {
     const ProfileSample wheel =
         iteration == 0 && wheel_at_u != nullptr ? *wheel_at_u : wheel_.sample(u);
-    double y, z;
-    locusPointYZ(u, axle, wheel, y, z);
-    double s = 0.0;
-    ProfileSample head;
-    if (!std::isfinite(railHeightAt(y, axle, rail, s, head))) return u;
-    const double dy_ds = -cr - head.slope * sr;
-    const double rail_slope = (-sr + head.slope * cr) / dy_ds;
-    const double rail_curvature = -head.second_derivative / (dy_ds * dy_ds * dy_ds);
-    const Eigen::Vector3d dp = -axle.axle + wheel.slope * axle.down;
-    const Eigen::Vector3d ddp = wheel.second_derivative * axle.down;
-    const double first = dp.z() - rail_slope * dp.y();
-    const double second = ddp.z() - rail_curvature * dp.y() * dp.y() - rail_slope * ddp.y();
-    if (!(second > 0.0)) return u;
-    u = std::clamp(u - first / second, wheel_search_from_m_, wheel_search_to_m_);
+    const double step = newtonStep(u, axle, rail, wheel);
+    if (std::isnan(step)) return u;
+    u = std::clamp(u + step, wheel_search_from_m_, wheel_search_to_m_);
   }
   return u;
+}
+
+bool WheelRailGeometry::newtonMinimum(double start, double lo, double hi, const Axle& axle,
+                                      const RailPose& rail, double& u) const {
+  // Converged means a last step below kNewtonConverged, inside the bracket by more than the
+  // margin at which refine() would report a minimum at the bracket's end; the gap is convex
+  // along the way, so the point is the bracket's minimum wherever the gap has one there.
+  u = start;
+  for (int iteration = 0; iteration < kMaxNewtonSteps; ++iteration) {
+    const double step = newtonStep(u, axle, rail, wheel_.sample(u));
+    if (std::isnan(step)) return false;
+    u += step;
+    if (!(u - lo > 2 * kBranchTolerance && hi - u > 2 * kBranchTolerance)) return false;
+    if (std::abs(step) <= kNewtonConverged) return true;
+  }
+  return false;
 }
 
 double WheelRailGeometry::refine(double lo, double hi, double tolerance, const Axle& axle,
@@ -819,7 +848,12 @@ ContactBranches WheelRailGeometry::lookupBranches(WheelSide side, const Wheelset
         const double highest =
             last + 1 < count ? corners[last + 1] - kJumpMargin : wheel_search_to_m_;
         bool drained = false;
-        for (int widening = 0;; ++widening) {
+        // Newton from the branch's corners finds its minimum, inside the bracket or where the
+        // widening below would reach, in about four steps where Brent's search takes a dozen
+        // gaps or more; where Newton does not converge there, Brent and the widening search.
+        const bool interior = newtonMinimum(0.5 * (corners[first] + corners[last]), lowest, highest,
+                                            axle, rail, candidate);
+        for (int widening = 0; !interior; ++widening) {
           candidate = refine(from, to, kBranchTolerance, axle, rail);
           const bool at_low = candidate - from < 2 * kBranchTolerance;
           const bool at_high = to - candidate < 2 * kBranchTolerance;

@@ -164,17 +164,16 @@ TrackModel::TrackModel(const TrackParameters& parameters)
     }
   }
   // Sleepers: new sleeper j is old sleeper j + 1; the sleeper entering the window is at rest.
-  Eigen::MatrixXd sleeper_shift = Eigen::MatrixXd::Zero(modes_, modes_);
+  // shift(k, l) = sum over j < J of sin(k theta j) sin(l theta (j + 1)): one product of a table
+  // of the sleepers' mode shapes with itself shifted by a sleeper.
   const double theta = M_PI / (sleepers_ + 1);
-  for (int k = 1; k <= modes_; ++k) {
-    for (int l = 1; l <= modes_; ++l) {
-      double sum = 0.0;
-      for (int j = 1; j <= sleepers_ - 1; ++j) {
-        sum += std::sin(k * theta * j) * std::sin(l * theta * (j + 1));
-      }
-      sleeper_shift(k - 1, l - 1) = load_scale_ * sum;
-    }
+  Eigen::MatrixXd sleeper_shapes(sleepers_, modes_);  // (j - 1, k - 1): sin(k theta j)
+  for (int j = 1; j <= sleepers_; ++j) {
+    for (int k = 1; k <= modes_; ++k) sleeper_shapes(j - 1, k - 1) = std::sin(k * theta * j);
   }
+  const Eigen::MatrixXd sleeper_shift =
+      load_scale_ * (sleeper_shapes.topRows(sleepers_ - 1).transpose() *
+                     sleeper_shapes.bottomRows(sleepers_ - 1));
   rail_shift_transposed_ = rail_shift.transpose();
   sleeper_shift_transposed_ = sleeper_shift.transpose();
 

@@ -145,7 +145,8 @@ TEST(ZhaiIntegrator, DynamicStorageSwapsTheAccelerationsAndMatchesFixedStorage) 
                              const Eigen::VectorXd& f, Eigen::VectorXd& a) const {
       LinearSystem<2>::Vector fixed_a;
       fixed.computeAcceleration(x, v, f, fixed_a);
-      a = fixed_a;
+      a.resize(2);
+      a.head<2>() = fixed_a;  // fixed size: GCC 12 misreads a dynamic copy's AVX path
     }
   };
   const DynamicSystem dynamic_system{chain};

@@ -195,10 +195,18 @@ class WheelRailGeometry {
   inline double gapAt(double u, const Axle& axle, const RailPose& rail) const;
   inline double gapAt(double u, const Axle& axle, const RailPose& rail,
                       const ProfileSample& wheel_at_u) const;
+  /// Newton's step toward a minimum of the gap from u (m), NaN where the rail is missing or the
+  /// gap is not convex at u; `wheel` is the wheel's sample at u.
+  double newtonStep(double u, const Axle& axle, const RailPose& rail,
+                    const ProfileSample& wheel) const;
   /// Newton refinement of the contact coordinate from a close start (two steps); `wheel_at_u`,
   /// if given, is the wheel's sample at the start.
   double newtonRefine(double u, const Axle& axle, const RailPose& rail,
                       const ProfileSample* wheel_at_u = nullptr) const;
+  /// Newton iterated from `start` to a minimum of the gap strictly inside [lo, hi], into u;
+  /// false when it does not converge there (then refine() searches the bracket).
+  bool newtonMinimum(double start, double lo, double hi, const Axle& axle, const RailPose& rail,
+                     double& u) const;
   /// Minimum of the gap over [lo, hi] to `tolerance` (Brent: parabolic and golden-section steps).
   double refine(double lo, double hi, double tolerance, const Axle& axle,
                 const RailPose& rail) const;
