@@ -30,6 +30,18 @@ const char* criterionName(ConvergenceCriterion criterion) {
   return "unknown";
 }
 
+const char* updateName(CouplingUpdate update) {
+  switch (update) {
+    case CouplingUpdate::kRelaxation:
+      return "relaxation";
+    case CouplingUpdate::kAitken:
+      return "aitken";
+    case CouplingUpdate::kQuasiNewton:
+      return "quasi_newton";
+  }
+  return "unknown";
+}
+
 void CouplingSettings::validate() const {
   ErrorCollector errors;
   const auto report = [&errors](const char* key, double value, const char* range) {
@@ -44,6 +56,12 @@ void CouplingSettings::validate() const {
   if (max_iterations < 1) report("max_iterations", max_iterations, "[1, inf)");
   if (!(reference_force_n > 0.0 && std::isfinite(reference_force_n))) {
     report("reference_force", reference_force_n, "(0, inf) N");
+  }
+  if (reuse_steps < 0) report("reuse_steps", reuse_steps, "[0, inf)");
+  if (update != CouplingUpdate::kRelaxation && update != CouplingUpdate::kAitken &&
+      update != CouplingUpdate::kQuasiNewton) {
+    errors.add("coupling: update " + std::to_string(static_cast<int>(update)) +
+               " is not kRelaxation, kAitken or kQuasiNewton");
   }
   if (criterion != ConvergenceCriterion::kPaperRelative &&
       criterion != ConvergenceCriterion::kMixed) {

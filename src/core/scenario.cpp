@@ -43,6 +43,8 @@ struct ScenarioFile {
   double relaxation = CouplingSettings{}.relaxation;
   double tolerance = CouplingSettings{}.tolerance;
   std::string criterion = "mixed";
+  std::string update = "relaxation";
+  int reuse_steps = CouplingSettings{}.reuse_steps;
   int max_iterations = CouplingSettings{}.max_iterations;
   double reference_force_n = CouplingSettings{}.reference_force_n;
   int predictor_order = PredictorSettings{}.order;
@@ -101,6 +103,10 @@ const ParameterTable<ScenarioFile>& scenarioTable() {
                 "relaxation factor eta of Eq. (30)-(31)");
     t.addNumber("solver.tolerance", &F::tolerance, "1", 1.0, Range::openClosed(0.0, 0.1),
                 "convergence tolerance epsilon");
+    t.addText("solver.update", &F::update,
+              "relaxation (fixed eta), aitken (dynamic relaxation) or quasi_newton (IQN-ILS)");
+    t.addCount("solver.reuse_steps", &F::reuse_steps, Range::closed(0.0, 1000.0),
+               "quasi_newton: earlier steps whose secant pairs are reused");
     t.addText("solver.criterion", &F::criterion,
               "paper (max |dF/F|) or mixed (max |dF| / max(|F|, F_ref))");
     t.addCount("solver.max_iterations", &F::max_iterations, Range::closed(1.0, 100000.0),
@@ -292,6 +298,11 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
                                std::array<const char*, 2>{"paper", "mixed"}, errors);
   solver.coupling.criterion =
       criterion == 0 ? ConvergenceCriterion::kPaperRelative : ConvergenceCriterion::kMixed;
+  const int update =
+      choose(document, "solver.update", file.update,
+             std::array<const char*, 3>{"relaxation", "aitken", "quasi_newton"}, errors);
+  if (update >= 0) solver.coupling.update = static_cast<CouplingUpdate>(update);
+  solver.coupling.reuse_steps = file.reuse_steps;
   solver.coupling.relaxation = file.relaxation;
   solver.coupling.tolerance = file.tolerance;
   solver.coupling.max_iterations = file.max_iterations;

@@ -242,8 +242,9 @@ void Simulation::step(SimulationState& state) const {
       evaluateContacts(state);
       return channelsOf(state.contacts);
     };
-    const CouplingResult<kForceChannels> result = iteration_.iterate(
-        state.start, correct, state.vehicle.time_s, state.vehicle.step, channelNames());
+    const CouplingResult<kForceChannels> result =
+        iteration_.iterate(state.start, correct, state.vehicle.time_s, state.vehicle.step,
+                           channelNames(), &state.secants);
     state.converged = result.forces;
     state.evaluations = result.evaluations;
     state.residual = result.residual;

@@ -37,10 +37,16 @@ TEST(Allocation, CountingHookSeesAllocations) {
 TEST(Allocation, SteppingLoopDoesNotAllocate) {
   // Every coupling method and both integrators, over the periodic profile irregularity.
   for (const char* solver :
-       {"method=direct", "method=wlse", "method=conventional", "integrator=newmark", "threads=2"}) {
+       {"method=direct", "method=wlse", "method=conventional", "integrator=newmark",
+        "update=aitken", "update=quasi_newton", "threads=2"}) {
     std::vector<std::string> overrides = {"speed_kmh=200", "solver.criterion=mixed",
                                           std::string("solver.") + solver};
-    if (std::string(solver) == "integrator=newmark") overrides.push_back("solver.method=wlse");
+    // The updates matter where the iteration does: Newmark with wlse.
+    if (std::string(solver).rfind("integrator=", 0) == 0 ||
+        std::string(solver).rfind("update=", 0) == 0) {
+      overrides.push_back("solver.method=wlse");
+      overrides.push_back("solver.integrator=newmark");
+    }
     const Scenario s = testing::scenario("paper_periodic_profile_short", overrides);
     const Simulation simulation(testing::modelsOf("paper_periodic_profile_short"), s);
     SimulationState state = simulation.initialState();

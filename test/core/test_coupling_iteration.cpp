@@ -1,10 +1,12 @@
 // Coupling iteration of paper Sec. 3: the relaxation arithmetic of Eq. (30)-(31) (read as
 // under-relaxation), the residual of both criteria including the paper criterion's failure at a
 // zero crossing, the driver's iteration count on linear maps against the contraction rate
-// |1 - eta (1 - s)|, divergence with a complete message, max_iterations respected exactly, and
-// settings validation.
+// |1 - eta (1 - s)|, divergence with a complete message, max_iterations respected exactly,
+// settings validation, and the Aitken and IQN-ILS updates against their closed forms on linear
+// maps (exact after one secant, or after as many independent secants as channels).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -285,6 +287,127 @@ TEST(CouplingIteration, SettingsAreValidated) {
   EXPECT_NO_THROW(settings.validate());
   EXPECT_STREQ(criterionName(ConvergenceCriterion::kPaperRelative), "paper relative");
   EXPECT_STREQ(criterionName(ConvergenceCriterion::kMixed), "mixed");
+}
+
+// A linear map F -> A F + b on two channels, A symmetric with eigenvalues 0.6 and -0.9, and its
+// fixed point.
+struct CoupledLinearMap {
+  double a11, a12, a22;
+  std::array<double, 2> b;
+  std::array<double, 2> operator()(const std::array<double, 2>& f) const {
+    return {a11 * f[0] + a12 * f[1] + b[0], a12 * f[0] + a22 * f[1] + b[1]};
+  }
+  std::array<double, 2> fixedPoint() const {
+    const double det = (1 - a11) * (1 - a22) - a12 * a12;
+    return {((1 - a22) * b[0] + a12 * b[1]) / det, ((1 - a11) * b[1] + a12 * b[0]) / det};
+  }
+};
+
+CoupledLinearMap coupledMap(std::array<double, 2> b) {
+  const double c = std::cos(0.4), s = std::sin(0.4), l1 = 0.6, l2 = -0.9;
+  return {l1 * c * c + l2 * s * s, (l1 - l2) * c * s, l1 * s * s + l2 * c * c, b};
+}
+
+CouplingSettings updateSettings(CouplingUpdate update) {
+  CouplingSettings settings = settingsWith(0.3, ConvergenceCriterion::kMixed);
+  settings.update = update;
+  return settings;
+}
+
+TEST(CouplingIteration, AitkenIsExactAfterOneSecantOnAScalarLinearMap) {
+  // On F -> s F + b the factor of the second update is -eta r0 (r1 - r0) / (r1 - r0)^2 =
+  // 1 / (1 - s), which lands on F* = b / (1 - s): the third evaluation converges, where fixed
+  // relaxation at eta = 0.3 takes its theoretical count. Two uncoupled channels with the same
+  // map and start are the scalar map.
+  const double slope = -0.9, b = 4e4, start = 1e4;
+  const auto map = [&](const std::array<double, 2>& f) {
+    return std::array<double, 2>{slope * f[0] + b, slope * f[1] + b};
+  };
+  const CouplingResult<2> aitken = CouplingIteration(updateSettings(CouplingUpdate::kAitken))
+                                       .iterate<2>({start, start}, map, 0.0, 0);
+  const CouplingResult<2> relaxed = CouplingIteration(updateSettings(CouplingUpdate::kRelaxation))
+                                        .iterate<2>({start, start}, map, 0.0, 0);
+  EXPECT_EQ(aitken.evaluations, 3);
+  EXPECT_NEAR(aitken.forces[0], b / (1 - slope), 1e-6);
+  EXPECT_EQ(relaxed.evaluations,
+            expectedEvaluations(slope, 0.3, start - b / (1 - slope), 1e-5, 5e4));
+}
+
+TEST(CouplingIteration, QuasiNewtonSolvesALinearMapWithOneSecantPerChannel) {
+  // IQN-ILS on a linear map: after N independent secant pairs the least-squares Jacobian is
+  // exact and the next update lands on F*, so N + 2 evaluations at most (one to start, one
+  // relaxed, N secant updates).
+  const CoupledLinearMap map = coupledMap({2e4, 1e3});
+  const CouplingResult<2> result = CouplingIteration(updateSettings(CouplingUpdate::kQuasiNewton))
+                                       .iterate<2>({4e4, 0.0}, map, 0.0, 0);
+  EXPECT_LE(result.evaluations, 4);
+  const std::array<double, 2> fixed = map.fixedPoint();
+  EXPECT_NEAR(result.forces[0], fixed[0], 0.5);
+  EXPECT_NEAR(result.forces[1], fixed[1], 0.5);
+  const CouplingResult<2> relaxed = CouplingIteration(updateSettings(CouplingUpdate::kRelaxation))
+                                        .iterate<2>({4e4, 0.0}, map, 0.0, 0);
+  EXPECT_GT(relaxed.evaluations, 2 * result.evaluations);
+}
+
+TEST(CouplingIteration, QuasiNewtonReusesTheSecantsOfEarlierStepsWithinReuseSteps) {
+  // Steps of one linear map whose load b changes: with the pairs of the first step kept, the
+  // second step's first update is already exact (2 evaluations); without the history, or with
+  // the history older than reuse_steps, it starts from relaxation again.
+  CouplingSettings settings = updateSettings(CouplingUpdate::kQuasiNewton);
+  settings.reuse_steps = 3;
+  const CouplingIteration iteration(settings);
+  SecantHistory<2> history;
+  const CouplingResult<2> first =
+      iteration.iterate<2>({4e4, 0.0}, coupledMap({2e4, 1e3}), 0.0, 10, nullptr, &history);
+  EXPECT_GE(first.evaluations, 3);
+  EXPECT_EQ(history.pairs, std::min(first.evaluations - 1, 2));  // at most one per channel
+  SecantHistory<2> kept = history;
+  const CoupledLinearMap next = coupledMap({2.1e4, 1.3e3});
+  const CouplingResult<2> reused = iteration.iterate<2>({4e4, 0.0}, next, 0.0, 11, nullptr, &kept);
+  EXPECT_EQ(reused.evaluations, 2);
+  EXPECT_NEAR(reused.forces[0], next.fixedPoint()[0], 0.5);
+  EXPECT_NEAR(reused.forces[1], next.fixedPoint()[1], 0.5);
+  const CouplingResult<2> fresh = iteration.iterate<2>({4e4, 0.0}, next, 0.0, 11);
+  EXPECT_EQ(fresh.evaluations, first.evaluations);
+  SecantHistory<2> stale = history;  // from step 10, older than 14 - 3
+  const CouplingResult<2> expired =
+      iteration.iterate<2>({4e4, 0.0}, next, 0.0, 14, nullptr, &stale);
+  EXPECT_EQ(expired.evaluations, first.evaluations);
+  for (int j = 0; j < stale.pairs; ++j) EXPECT_EQ(stale.step_of[j], 14);
+}
+
+TEST(CouplingIteration, SecantHistoryKeepsTheNewestPairs) {
+  SecantHistory<2> history;
+  for (long step = 0; step < 5; ++step) {
+    history.push(Eigen::Vector2d(step, 0.0), Eigen::Vector2d(0.0, step), step);
+  }
+  ASSERT_EQ(history.pairs, 2);  // at most as many as channels
+  EXPECT_EQ(history.step_of[0], 4);
+  EXPECT_EQ(history.step_of[1], 3);
+  EXPECT_EQ(history.residual_changes(0, 0), 4.0);
+  EXPECT_EQ(history.corrected_changes(1, 1), 3.0);
+  history.forgetBefore(4);
+  EXPECT_EQ(history.pairs, 1);
+  history.forgetBefore(5);
+  EXPECT_EQ(history.pairs, 0);
+}
+
+TEST(CouplingIteration, UpdateSettingsAreValidatedAndNamed) {
+  CouplingSettings settings;
+  settings.reuse_steps = -1;
+  settings.update = static_cast<CouplingUpdate>(7);
+  try {
+    settings.validate();
+    ADD_FAILURE() << "no exception";
+  } catch (const ConfigError& error) {
+    ASSERT_EQ(error.problems().size(), 2u);
+    EXPECT_EQ(error.problems()[0], "coupling: reuse_steps = -1 is outside [0, inf)");
+    EXPECT_EQ(error.problems()[1],
+              "coupling: update 7 is not kRelaxation, kAitken or kQuasiNewton");
+  }
+  EXPECT_STREQ(updateName(CouplingUpdate::kRelaxation), "relaxation");
+  EXPECT_STREQ(updateName(CouplingUpdate::kAitken), "aitken");
+  EXPECT_STREQ(updateName(CouplingUpdate::kQuasiNewton), "quasi_newton");
 }
 
 }  // namespace

@@ -14,6 +14,13 @@
 // zero crossing of the lateral force: at |F| ~ 1e-9 N the contact model's round-off alone
 // exceeds eps |F|. kMixed divides by max(|F|, F_ref) instead, which makes it an absolute
 // tolerance eps F_ref (0.5 N by default) for small forces.
+//
+// Update. Besides the fixed relaxation, two accelerations of partitioned coupling (as in
+// preCICE): Aitken's dynamic relaxation, whose factor is the secant of the residual along the
+// last step (Irons-Tuck form), and IQN-ILS (Degroote et al. 2009), an interface quasi-Newton
+// update on the force channels whose least-squares Jacobian comes from the secant pairs of this
+// step and of the last few steps. Every update is a force applied; every corrected force is a
+// real evaluation of the contact model.
 #pragma once
 
 #include <algorithm>
@@ -21,6 +28,9 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+
+#include <Eigen/Core>
+#include <Eigen/QR>
 
 #include "vehicle_track_dynamics/core/errors.hpp"
 
@@ -34,6 +44,16 @@ enum class ConvergenceCriterion {
 /// "paper relative" or "mixed", for messages.
 const char* criterionName(ConvergenceCriterion criterion);
 
+/// How the next applied force follows from the last corrected one.
+enum class CouplingUpdate {
+  kRelaxation,   ///< F += eta (Ftilde - F), the paper's Eq. (30)-(31) as read above
+  kAitken,       ///< the same with a factor from the last two residuals, eta at each step's start
+  kQuasiNewton,  ///< IQN-ILS on the force channels, reusing the secants of earlier steps
+};
+
+/// "relaxation", "aitken" or "quasi_newton" (the scenario file's words).
+const char* updateName(CouplingUpdate update);
+
 /// Settings of the coupling iteration.
 struct CouplingSettings {
   /// eta in (0, 1]; 1 is plain fixed-point iteration. The paper finds 0.2-0.4 efficient.
@@ -46,6 +66,9 @@ struct CouplingSettings {
   int max_iterations = 100;
   /// F_ref of kMixed (N), > 0: about the static wheel load.
   double reference_force_n = 5e4;
+  CouplingUpdate update = CouplingUpdate::kRelaxation;
+  /// kQuasiNewton: secant pairs of up to this many earlier steps join those of the step, >= 0.
+  int reuse_steps = 8;
 
   /// Throws ConfigError listing every value outside its range.
   void validate() const;
@@ -121,6 +144,39 @@ class ConvergenceError : public Error {
   double tolerance_;
 };
 
+/// The secant pairs of IQN-ILS, newest first: column j holds the change of the residual
+/// (Ftilde - F) and of the corrected force Ftilde between two successive evaluations. Plain data,
+/// kept in the simulation state between steps; fixed size, so the update allocates nothing.
+template <std::size_t N>
+struct SecantHistory {
+  /// More than N pairs cannot be independent.
+  static constexpr int kMaxPairs = static_cast<int>(N);
+  using Matrix = Eigen::Matrix<double, static_cast<int>(N), kMaxPairs>;
+  Matrix residual_changes = Matrix::Zero();
+  Matrix corrected_changes = Matrix::Zero();
+  std::array<long, kMaxPairs> step_of{};  ///< the time step each pair comes from
+  int pairs = 0;
+
+  /// Adds a pair in front, dropping the oldest beyond kMaxPairs.
+  void push(const Eigen::Matrix<double, static_cast<int>(N), 1>& residual_change,
+            const Eigen::Matrix<double, static_cast<int>(N), 1>& corrected_change, long step) {
+    const int kept = std::min(pairs, kMaxPairs - 1);
+    for (int j = kept; j > 0; --j) {
+      residual_changes.col(j) = residual_changes.col(j - 1);
+      corrected_changes.col(j) = corrected_changes.col(j - 1);
+      step_of[j] = step_of[j - 1];
+    }
+    residual_changes.col(0) = residual_change;
+    corrected_changes.col(0) = corrected_change;
+    step_of[0] = step;
+    pairs = kept + 1;
+  }
+  /// Drops the pairs older than `oldest_step`.
+  void forgetBefore(long oldest_step) {
+    while (pairs > 0 && step_of[pairs - 1] < oldest_step) --pairs;
+  }
+};
+
 /// Outcome of one converged step.
 template <std::size_t N>
 struct CouplingResult {
@@ -138,15 +194,27 @@ class CouplingIteration {
   explicit CouplingIteration(const CouplingSettings& settings);
 
   /// F^0 = start; loop { Ftilde = correct(F^k); done if residual(Ftilde, F^k) <= eps;
-  /// F^{k+1} = relax(Ftilde) }. `correct` maps forces to std::array<double, N>: the subsystem
+  /// F^{k+1} = update(...) }. `correct` maps forces to std::array<double, N>: the subsystem
   /// responses plus the wheel-rail model for those forces. It is a template parameter, so the
   /// call is inlined, with no std::function and no allocation. Throws ConvergenceError (naming
   /// time_s and step) after max_iterations evaluations.
-  /// `channel_names`, if not null, holds N names for the error message.
+  /// `channel_names`, if not null, holds N names for the error message. `history` carries the
+  /// secant pairs of kQuasiNewton from step to step (it may be null for the other updates; a
+  /// null one with kQuasiNewton uses this step's pairs only).
   template <std::size_t N, typename Correct>
   CouplingResult<N> iterate(const std::array<double, N>& start, Correct&& correct, double time_s,
-                            long step, const char* const* channel_names = nullptr) const {
+                            long step, const char* const* channel_names = nullptr,
+                            SecantHistory<N>* history = nullptr) const {
+    using Vector = Eigen::Matrix<double, static_cast<int>(N), 1>;
+    const auto vector = [](const std::array<double, N>& a) { return Vector(a.data()); };
+    SecantHistory<N> local;
+    SecantHistory<N>& secants = history != nullptr ? *history : local;
+    if (settings_.update == CouplingUpdate::kQuasiNewton) {
+      secants.forgetBefore(step - settings_.reuse_steps);
+    }
     std::array<double, N> current = start;
+    Vector last_residual = Vector::Zero(), last_corrected = Vector::Zero();
+    double aitken_factor = settings_.relaxation;
     CouplingResult<N> result;
     for (int evaluation = 1;; ++evaluation) {
       const std::array<double, N>& applied = current;
@@ -154,19 +222,85 @@ class CouplingIteration {
       result.evaluations = evaluation;
       result.residual =
           residual(result.forces, current, settings_.criterion, settings_.reference_force_n);
+      const Vector corrected = vector(result.forces);
+      const Vector change = corrected - vector(current);  // the fixed-point residual
+      if (evaluation > 1 && settings_.update == CouplingUpdate::kQuasiNewton) {
+        // A residual that grew under an update from earlier steps' secants says the Jacobian
+        // has changed since (a contact moved to another branch): those pairs are dropped.
+        if (change.squaredNorm() > last_residual.squaredNorm()) secants.forgetBefore(step);
+        secants.push(change - last_residual, corrected - last_corrected, step);
+      }
       if (result.residual.value <= settings_.tolerance) return result;
       if (evaluation >= settings_.max_iterations) {
         throw ConvergenceError(
             time_s, step, evaluation, result.residual, settings_.tolerance, settings_.criterion,
             channel_names == nullptr ? nullptr : channel_names[result.residual.channel]);
       }
-      relax(result.forces, settings_.relaxation, current);
+      switch (settings_.update) {
+        case CouplingUpdate::kRelaxation:
+          relax(result.forces, settings_.relaxation, current);
+          break;
+        case CouplingUpdate::kAitken: {
+          if (evaluation > 1) {
+            const Vector residual_change = change - last_residual;
+            const double squared = residual_change.squaredNorm();
+            // A zero or non-finite secant keeps the last factor.
+            if (squared > 0.0 && std::isfinite(squared)) {
+              aitken_factor *= -last_residual.dot(residual_change) / squared;
+            }
+          }
+          Eigen::Map<Vector>(current.data()) += aitken_factor * change;
+          break;
+        }
+        case CouplingUpdate::kQuasiNewton:
+          quasiNewtonUpdate(secants, corrected, change, current);
+          break;
+      }
+      last_residual = change;
+      last_corrected = corrected;
     }
   }
 
   const CouplingSettings& settings() const { return settings_; }
 
  private:
+  /// IQN-ILS: alpha minimises |V alpha + r| over the secant pairs (V the residual changes), and
+  /// F = Ftilde + W alpha (W the corrected-force changes); without pairs, relaxation. Pairs
+  /// that are nearly dependent on the others are left out (column-pivoting QR, relative
+  /// threshold kQuasiNewtonRankThreshold).
+  template <std::size_t N>
+  void quasiNewtonUpdate(const SecantHistory<N>& secants,
+                         const Eigen::Matrix<double, static_cast<int>(N), 1>& corrected,
+                         const Eigen::Matrix<double, static_cast<int>(N), 1>& change,
+                         std::array<double, N>& current) const {
+    using Vector = Eigen::Matrix<double, static_cast<int>(N), 1>;
+    Eigen::Map<Vector> applied(current.data());
+    if (secants.pairs == 0) {
+      applied += settings_.relaxation * change;
+      return;
+    }
+    if constexpr (N == 1) {
+      // One channel, one pair: the least squares is the secant step.
+      const double slope = secants.residual_changes(0, 0);
+      const double alpha = slope != 0.0 ? -change(0) / slope : 0.0;
+      applied(0) = corrected(0) + secants.corrected_changes(0, 0) * alpha;
+    } else {
+      // Fixed size with the unused pairs zero (a zero column is never a pivot, and its alpha is
+      // 0): no dynamic sizes, so nothing to allocate.
+      using Matrix = typename SecantHistory<N>::Matrix;
+      const int unused = SecantHistory<N>::kMaxPairs - secants.pairs;
+      Matrix residual_changes = secants.residual_changes;
+      Matrix corrected_changes = secants.corrected_changes;
+      residual_changes.rightCols(unused).setZero();
+      corrected_changes.rightCols(unused).setZero();
+      Eigen::ColPivHouseholderQR<Matrix> qr(residual_changes);
+      qr.setThreshold(kQuasiNewtonRankThreshold);
+      const Vector alpha = qr.solve(-change);
+      applied = corrected + corrected_changes * alpha;
+    }
+  }
+
+  static constexpr double kQuasiNewtonRankThreshold = 1e-10;
   CouplingSettings settings_;
 };
 

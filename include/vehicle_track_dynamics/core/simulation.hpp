@@ -71,6 +71,8 @@ struct SimulationState {
   ForceChannels converged{};  ///< Q and P of the last step
   ForceChannels start{};      ///< the iteration's start in the last step (prediction or last)
   ForcePredictorBank<kForceChannels> predictor;
+  /// The quasi_newton update's secant pairs, carried from step to step.
+  SecantHistory<kForceChannels> secants;
   /// log of the growth a perturbation of the creep forces could have had over the consecutive
   /// steps whose creep damping was beyond the step's limit (0 while it is within).
   double creep_growth_log = 0.0;
