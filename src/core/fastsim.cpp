@@ -1,5 +1,6 @@
 #include "vehicle_track_dynamics/core/fastsim.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -12,10 +13,8 @@ namespace {
 // the latency of one strip's slip update (a division) with the work of the others.
 constexpr int kLanes = 4;
 
-// Slip steps with |q| above 1/2 take the bounded Moebius parameter, above 2 the projection
-// (there the direction has relaxed onto the rigid slip and both agree).
+// Slip steps with |q| above 1/2 take the bounded Moebius parameter.
 constexpr double kMoebiusSmallStepSquared = 0.25;
-constexpr double kMoebiusLargeStepSquared = 4.0;
 
 void checkCells(int cells, const char* what) {
   if (cells >= kFastsimMinCells && cells <= kFastsimMaxCells) return;
@@ -125,39 +124,58 @@ void Fastsim::marchStrips(const Strip* strips, double a, double b, double rate_x
         s.px = trial_x;
         s.py = trial_y;
         s.slipping = false;
+      } else if (!kMoebius || i == 0) {
+        // Kalker's projection; also the first cell, which starts from p = 0 (no direction).
+        const double scale = bound / std::sqrt(trial_squared);
+        s.px = trial_x * scale;
+        s.py = trial_y * scale;
+        s.slipping = true;
       } else {
-        // Slip after slip: on |p| = g the direction e turns towards -v (v the adhesion
-        // increment per unit length) as de/ds = -(v . e_perp) e_perp / g along the march. With
-        // v and 1/g frozen at the middle of the step it is solved exactly by the Moebius map
-        // of the unit circle
+        // The step adheres up to where the adhesion path p + tau d (d = -step v) leaves the
+        // bound g(tau) = g0 + tau (g1 - g0), then slides for the rest of it. While sliding,
+        // on |p| = g the direction e turns towards -v as de/ds = -(v . e_perp) e_perp / g;
+        // with v and 1/g frozen it is solved exactly by the Moebius map of the unit circle
         // e' = ((1 - rho^2) e + 2 rho (1 + rho e.w) w) / (1 + 2 rho e.w + rho^2), w = -v/|v|,
-        // rho = tanh|q|, q = -v step / (2 g). rho = |q| (no square root) keeps it second order
-        // in the cell length, where scaling the trial onto the bound (Kalker's projection) is
-        // first order; above |q| = 1/2, rho = 1 - 1/(4|q|) stays below 1 like tanh.
-        double qx = -column.inverse_mean_quarter * s.increment_x;
-        double qy = -column.inverse_mean_quarter * increment_y;
-        double q_squared = qx * qx + qy * qy;
-        if (kMoebius && s.slipping && q_squared <= kMoebiusLargeStepSquared) {
-          if (q_squared > kMoebiusSmallStepSquared) {
-            const double q = std::sqrt(q_squared);
-            const double shrink = (q - 0.25) / q_squared;  // rho / |q|
-            qx *= shrink;
-            qy *= shrink;
-            q_squared *= shrink * shrink;
-          }
-          const double ex = s.px * column.inverse_previous;
-          const double ey = s.py * column.inverse_previous;
-          const double e_dot_q = ex * qx + ey * qy;
-          const double factor = bound / (1 + 2 * e_dot_q + q_squared);
-          const double q_weight = 2 * (1 + e_dot_q);
-          s.px = factor * ((1 - q_squared) * ex + q_weight * qx);
-          s.py = factor * ((1 - q_squared) * ey + q_weight * qy);
-        } else {
-          // Onset of slip, or a step long enough for the direction to relax onto -v.
-          const double scale = bound / std::sqrt(trial_squared);
-          s.px = trial_x * scale;
-          s.py = trial_y * scale;
+        // rho = tanh|q|, q = -v (sliding length) / (2 g). rho = |q| (no square root) keeps it
+        // second order in the cell length, where Kalker's projection is first order; above
+        // |q| = 1/2, rho = 1 - 1/(4|q|) stays below 1 like tanh. The split makes the traction
+        // continuous in the creepages: sliding vanishes as the trial reaches the bound, and a
+        // step that slides from its start is the previous slip continued.
+        const double dx = -step * s.increment_x, dy = -step * increment_y;
+        const double g0 = columns_[i - 1].bound, dg = bound - g0;
+        // f(tau) = |p + tau d|^2 - g(tau)^2 = a tau^2 + 2 b tau + c, f(0) <= 0 < f(1).
+        const double a_quad = dx * dx + dy * dy - dg * dg;
+        const double b_half = s.px * dx + s.py * dy - g0 * dg;
+        const double c_quad = s.slipping ? 0.0 : s.px * s.px + s.py * s.py - g0 * g0;
+        // Its root in [0, 1), in the form without cancellation (c = 0 from a sliding start).
+        double tau = 0.0;
+        if (b_half < 0.0) {
+          tau = (std::sqrt(std::max(0.0, b_half * b_half - a_quad * c_quad)) - b_half) / a_quad;
+        } else if (c_quad != 0.0) {
+          tau = -c_quad / (b_half + std::sqrt(std::max(0.0, b_half * b_half - a_quad * c_quad)));
         }
+        tau = std::clamp(tau, 0.0, 1.0);
+        double inverse_exit = column.inverse_previous, q_scale = column.inverse_mean_quarter;
+        if (tau > 0.0) {
+          inverse_exit = 1 / (g0 + tau * dg);
+          q_scale = 0.25 * (inverse_exit + 1 / bound) * (1 - tau);
+        }
+        const double ex = (s.px + tau * dx) * inverse_exit;
+        const double ey = (s.py + tau * dy) * inverse_exit;
+        double qx = q_scale * dx, qy = q_scale * dy;
+        double q_squared = qx * qx + qy * qy;
+        if (q_squared > kMoebiusSmallStepSquared) {
+          const double q = std::sqrt(q_squared);
+          const double shrink = (q - 0.25) / q_squared;  // rho / |q|
+          qx *= shrink;
+          qy *= shrink;
+          q_squared *= shrink * shrink;
+        }
+        const double e_dot_q = ex * qx + ey * qy;
+        const double factor = bound / (1 + 2 * e_dot_q + q_squared);
+        const double q_weight = 2 * (1 + e_dot_q);
+        s.px = factor * ((1 - q_squared) * ex + q_weight * qx);
+        s.py = factor * ((1 - q_squared) * ey + q_weight * qy);
         s.slipping = true;
       }
       s.sum_px += s.px;

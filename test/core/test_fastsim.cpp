@@ -6,12 +6,14 @@
 #include <gtest/gtest.h>
 #include <malloc.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "vehicle_track_dynamics/core/errors.hpp"
 #include "vehicle_track_dynamics/core/fastsim.hpp"
@@ -388,6 +390,56 @@ TEST(Fastsim, MoebiusSlipUpdateConvergesAtSecondOrder) {
       EXPECT_LT(e40 / e80, 2.5);
     }
   }
+}
+
+// Largest departure from local smoothness of Fx, Fy and Mz (N, N mm) over a creepage sweep
+// creepagesAt(t), t in [t0, t1] sampled n times: |second difference| of neighbouring steps,
+// with where it occurs.
+struct Roughness {
+  double value = 0.0;
+  double t = 0.0;
+};
+template <typename CreepagesAt>
+Roughness roughest(const Fastsim& fastsim, CreepagesAt creepagesAt, double t0, double t1, int n) {
+  std::vector<std::array<double, 3>> f(n);
+  for (int k = 0; k < n; ++k) {
+    const CreepForces c =
+        fastsim.evaluate(kEllipse, kNormalForceN, creepagesAt(t0 + (t1 - t0) * k / (n - 1.0)),
+                         kFriction, kShearModulusPa, kPoissonRatio);
+    f[k] = {c.longitudinal_n, c.lateral_n, 1e3 * c.spin_moment_nm};
+  }
+  Roughness worst;
+  for (int channel = 0; channel < 3; ++channel) {
+    for (int k = 2; k + 1 < n; ++k) {
+      const auto step = [&](int i) { return f[i][channel] - f[i - 1][channel]; };
+      const double value = std::abs(step(k) - 0.5 * (step(k - 1) + step(k + 1)));
+      if (value > worst.value) worst = {value, t0 + (t1 - t0) * (k - 0.5) / (n - 1.0)};
+    }
+  }
+  return worst;
+}
+
+TEST(Fastsim, MoebiusForcesAreContinuousInTheCreepages) {
+  // An implicit coupling iterates the contact as a map of the forces, and a jump in the creep
+  // force stalls it. Around the roughest point of a sweep through onset of slip and
+  // re-adhesion under spin, sampling 500 times finer must shrink the roughness (a jump keeps
+  // it: a switch between update rules inside a cell measured 0.998 and 1.0 here; the split of
+  // each step into adhesion and sliding measures 0.002 and 0.005). Tolerance 0.05.
+  const Fastsim fastsim(grid(10, 8));
+  const auto check = [&](auto creepagesAt, const char* sweep) {
+    constexpr int kSamples = 2001;
+    constexpr double kSpacing = 1.0 / (kSamples - 1);
+    const Roughness coarse = roughest(fastsim, creepagesAt, 0.0, 1.0, kSamples);
+    const Roughness fine =
+        roughest(fastsim, creepagesAt, coarse.t - 2 * kSpacing, coarse.t + 2 * kSpacing, kSamples);
+    EXPECT_LT(fine.value, 0.05 * coarse.value) << sweep << " at t = " << coarse.t;
+  };
+  check(
+      [](double t) {
+        return Creepages{2e-4, -6.25e-4 * (0.05 + 4.0 * t), 0.625};
+      },
+      "lateral creepage with the test vector's spin");
+  check([](double t) { return Creepages{1e-4, -3e-4, -2.0 + 4.0 * t}; }, "spin");
 }
 
 TEST(Fastsim, ValidatesSettingsAndInputs) {

@@ -160,6 +160,28 @@ TEST(Simulation, NewmarkAgreesWithZhaiAtThePapersStep) {
   EXPECT_LE(maxDifference(zhai, newmark), 1e-3 * staticLoad());
 }
 
+TEST(Simulation, NewmarkUpdatesConvergeThroughTheWindowWhereRandomTrackStalled) {
+  // Newmark at 1e-4 s on the random track stalled at t = 0.9593 s under aitken and
+  // quasi_newton: a 5 N cycle of Q_1L between two applied forces, because FASTSIM switched
+  // from projection to the Moebius update inside a cell as the previous cell began to slide
+  // (a jump of the creep force; Fastsim.MoebiusForcesAreContinuousInTheCreepages). With the
+  // continuous update both pass that window, in fewer evaluations than relaxation.
+  const std::vector<std::string> common = {"duration_s=0.97", "dt_s=1e-4",
+                                           "solver.integrator=newmark", "solver.method=wlse",
+                                           "solver.criterion=mixed"};
+  auto evaluationsWith = [&](const char* update) {
+    std::vector<std::string> overrides = common;
+    overrides.push_back(std::string("solver.update=") + update);
+    return run("paper_random_200kmh", overrides).evaluations;
+  };
+  const long relaxation = evaluationsWith("relaxation");
+  long aitken = 0, quasi_newton = 0;
+  EXPECT_NO_THROW(aitken = evaluationsWith("aitken"));
+  EXPECT_NO_THROW(quasi_newton = evaluationsWith("quasi_newton"));
+  EXPECT_LT(aitken, relaxation);
+  EXPECT_LT(quasi_newton, aitken);
+}
+
 TEST(Simulation, LateralKickDecaysOnASmoothTrackBelowTheCriticalSpeed) {
   // 3 mm initial offset of every wheelset at 200 km/h: the wheelsets return to the centre.
   const Scenario s = scenario(
