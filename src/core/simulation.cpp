@@ -78,8 +78,9 @@ Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario)
   state.track = track.restState(state.vehicle_centre_x_m);
   state.track_force.setZero(track_dof::kPerMode, track.modes());
   state.wheel_shapes.setZero(vehicle_dof::kWheelsets, track.modes());
-  state.vehicle_predictor = {state.vehicle.x, state.vehicle.v};
-  state.track_predictor = {state.track.x, state.track.v};
+  state.vehicle_predictor = {state.vehicle.x, state.vehicle.v, VehicleVector::Zero()};
+  state.track_predictor = {state.track.x, state.track.v,
+                           TrackBlock::Zero(track_dof::kPerMode, track.modes())};
   state.predictor = ForcePredictorBank<kForceChannels>(scenario_.solver.predictor);
 
   // Static rail deflection under the static wheel loads, then the contact reference there, on
@@ -153,6 +154,8 @@ void Simulation::advanceKinematics(SimulationState& state) const {
   } else {
     newmark_.advanceKinematics(state.vehicle, state.vehicle_predictor);
     newmark_.advanceKinematics(state.track, state.track_predictor);
+    newmark_vehicle_.respondToPredictor(state.vehicle_predictor);
+    newmark_track_.respondToPredictor(state.track_predictor);
   }
   state.vehicle_centre_x_m = next_centre;
   std::array<double, vehicle_dof::kWheelsets> positions;

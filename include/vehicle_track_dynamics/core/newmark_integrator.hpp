@@ -21,19 +21,26 @@
 
 namespace vtd {
 
-/// The predictors xt_n and vt_n of one subsystem (plain data, part of the simulation state).
+/// The predictors xt_n and vt_n of one subsystem (plain data, part of the simulation state),
+/// and the acceleration they give without the step's forces, -S^-1 (K xt + C vt) (for the
+/// vehicle also -S^-1 F_static): formed once per step by the solver's respondToPredictor(), so
+/// that each iteration of the step solves for its forces alone.
 template <class Storage>
 struct NewmarkPredictor {
   Storage x;
   Storage v;
+  Storage free_acceleration;
 };
 
 /// a = (M + gamma h C + beta h^2 K)^-1 (F - F_static - C vt - K xt) for the vehicle.
 class NewmarkVehicleSolver {
  public:
   NewmarkVehicleSolver(const VehicleModel& vehicle, double dt_s);
-  void solveAcceleration(const VehicleVector& x_predicted, const VehicleVector& v_predicted,
-                         const VehicleVector& f, VehicleVector& a) const;
+  /// Sets predictor.free_acceleration from predictor.x and predictor.v.
+  void respondToPredictor(NewmarkPredictor<VehicleVector>& predictor) const;
+  /// a = S^-1 F + predictor.free_acceleration.
+  void solveAcceleration(const NewmarkPredictor<VehicleVector>& predictor, const VehicleVector& f,
+                         VehicleVector& a) const;
 
  private:
   VehicleMatrix inverse_effective_;            // S^-1
@@ -46,12 +53,17 @@ class NewmarkVehicleSolver {
 class NewmarkTrackSolver {
  public:
   NewmarkTrackSolver(const TrackModel& track, double dt_s);
-  void solveAcceleration(const TrackBlock& x_predicted, const TrackBlock& v_predicted,
-                         const TrackBlock& f, TrackBlock& a) const;
+  /// Sets predictor.free_acceleration from predictor.x and predictor.v.
+  void respondToPredictor(NewmarkPredictor<TrackBlock>& predictor) const;
+  /// a = S^-1 F + predictor.free_acceleration, block by block.
+  void solveAcceleration(const NewmarkPredictor<TrackBlock>& predictor, const TrackBlock& f,
+                         TrackBlock& a) const;
 
  private:
-  // Per block k: S_k^-1, S_k^-1 K_k and S_k^-1 C, as one 9 x 27 row [S^-1 | S^-1 K | S^-1 C].
-  std::vector<Eigen::Matrix<double, track_dof::kPerMode, 3 * track_dof::kPerMode>> operators_;
+  // Per block k: S_k^-1, and [S_k^-1 K_k | S_k^-1 C], which maps -(xt, vt) to the free
+  // acceleration.
+  std::vector<Eigen::Matrix<double, track_dof::kPerMode, track_dof::kPerMode>> inverses_;
+  std::vector<Eigen::Matrix<double, track_dof::kPerMode, 2 * track_dof::kPerMode>> responses_;
 };
 
 class NewmarkIntegrator {
@@ -82,12 +94,13 @@ class NewmarkIntegrator {
     state.time_s += h;
   }
 
-  /// Solves a_n for F_n and corrects x_n, v_n. May be repeated within the same step.
+  /// Solves a_n for F_n and corrects x_n, v_n. May be repeated within the same step, after the
+  /// solver's respondToPredictor() for this step's predictor.
   template <class Solver, class Storage, class Force>
   void completeStep(const Solver& solver, SecondOrderState<Storage>& state,
                     const NewmarkPredictor<Storage>& predictor, const Force& f) const {
     const double h = dt_;
-    solver.solveAcceleration(predictor.x, predictor.v, f, state.a);
+    solver.solveAcceleration(predictor, f, state.a);
     state.x = predictor.x + (kBeta * h * h) * state.a;
     state.v = predictor.v + (kGamma * h) * state.a;
   }
