@@ -74,8 +74,10 @@ Fastsim::Fastsim(const FastsimSettings& settings) : settings_(settings) {
     column_sum += column.bound;
   }
   columns_[0].inverse_previous = columns_[0].inverse_mean_quarter = 0;
+  columns_[0].inverse_bound = 1 / columns_[0].bound;
   for (int i = 1; i < cells; ++i) {
     columns_[i].inverse_previous = 1 / columns_[i - 1].bound;
+    columns_[i].inverse_bound = 1 / columns_[i].bound;
     columns_[i].inverse_mean_quarter = 0.25 * (1 / columns_[i - 1].bound + 1 / columns_[i].bound);
   }
   strips_.resize(strips);
@@ -146,19 +148,21 @@ void Fastsim::marchStrips(const Strip* strips, double a, double b, double rate_x
         // f(tau) = |p + tau d|^2 - g(tau)^2 = a tau^2 + 2 b tau + c, f(0) <= 0 < f(1).
         const double a_quad = dx * dx + dy * dy - dg * dg;
         const double b_half = s.px * dx + s.py * dy - g0 * dg;
-        const double c_quad = s.slipping ? 0.0 : s.px * s.px + s.py * s.py - g0 * g0;
-        // Its root in [0, 1), in the form without cancellation (c = 0 from a sliding start).
+        // Its root in [0, 1), in the form without cancellation. From a sliding start (c = 0)
+        // the path leaves at once (b >= 0) or after its chord inside the bound, at -2b/a.
         double tau = 0.0;
-        if (b_half < 0.0) {
-          tau = (std::sqrt(std::max(0.0, b_half * b_half - a_quad * c_quad)) - b_half) / a_quad;
-        } else if (c_quad != 0.0) {
-          tau = -c_quad / (b_half + std::sqrt(std::max(0.0, b_half * b_half - a_quad * c_quad)));
+        if (s.slipping) {
+          if (b_half < 0.0) tau = -2 * b_half / a_quad;
+        } else {
+          const double c_quad = s.px * s.px + s.py * s.py - g0 * g0;
+          const double root = std::sqrt(std::max(0.0, b_half * b_half - a_quad * c_quad));
+          tau = b_half < 0.0 ? (root - b_half) / a_quad : -c_quad / (b_half + root);
         }
         tau = std::clamp(tau, 0.0, 1.0);
         double inverse_exit = column.inverse_previous, q_scale = column.inverse_mean_quarter;
         if (tau > 0.0) {
           inverse_exit = 1 / (g0 + tau * dg);
-          q_scale = 0.25 * (inverse_exit + 1 / bound) * (1 - tau);
+          q_scale = 0.25 * (inverse_exit + column.inverse_bound) * (1 - tau);
         }
         const double ex = (s.px + tau * dx) * inverse_exit;
         const double ey = (s.py + tau * dy) * inverse_exit;

@@ -111,6 +111,7 @@ class Fastsim {
   /// constants below therefore are the same for every strip.
   struct Column {
     double bound;                 ///< column_bound at the cell centre
+    double inverse_bound;         ///< 1 / bound
     double inverse_previous;      ///< 1 / bound of the previous cell (0 for the first)
     double inverse_mean_quarter;  ///< (1 / previous bound + 1 / bound) / 4 (0 for the first)
     double x;                     ///< X at the cell centre
