@@ -28,6 +28,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Core>
 #include <Eigen/QR>
@@ -207,8 +208,9 @@ class CouplingIteration {
                             SecantHistory<N>* history = nullptr) const {
     using Vector = Eigen::Matrix<double, static_cast<int>(N), 1>;
     const auto vector = [](const std::array<double, N>& a) { return Vector(a.data()); };
-    SecantHistory<N> local;
-    SecantHistory<N>& secants = history != nullptr ? *history : local;
+    std::optional<SecantHistory<N>> local;  // only without a history: it is 4 KB to clear
+    if (history == nullptr) local.emplace();
+    SecantHistory<N>& secants = history != nullptr ? *history : *local;
     if (settings_.update == CouplingUpdate::kQuasiNewton) {
       secants.forgetBefore(step - settings_.reuse_steps);
     }
