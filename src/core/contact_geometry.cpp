@@ -341,8 +341,8 @@ double WheelRailGeometry::newtonRefine(double u, const Axle& axle, const RailPos
 bool WheelRailGeometry::newtonMinimum(double start, double lo, double hi, const Axle& axle,
                                       const RailPose& rail, double& u) const {
   // Converged means a last step below kNewtonConverged, inside the bracket by more than the
-  // margin at which refine() would report a minimum at the bracket's end; the gap is convex
-  // along the way, so the point is the bracket's minimum wherever the gap has one there.
+  // margin at which refine() would report a minimum at the bracket's end. Every step is taken
+  // where the gap is convex, so the point is a local minimum, as Brent's search would find.
   u = start;
   for (int iteration = 0; iteration < kMaxNewtonSteps; ++iteration) {
     const double step = newtonStep(u, axle, rail, wheel_.sample(u));
