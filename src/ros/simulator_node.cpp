@@ -274,10 +274,13 @@ int SimulatorNode::run() {
       methodName(scenario_.solver.method), integratorName(scenario_.solver.integrator),
       options_.real_time_factor, options_.real_time_factor == 0.0 ? " (as fast as possible)" : "",
       options_.loop ? ", looping" : "");
-  ROS_INFO("time step %g s%s; Zhai's stability limit at this speed %g s (%s); %d contact thread%s",
-           scenario_.dt_s, scenario_.automatic_time_step ? " (dt_s: auto)" : "",
-           scenario_.step_limit_s, scenario_.step_limit_mechanism.c_str(), simulation_->threads(),
-           simulation_->threads() == 1 ? "" : "s");
+  ROS_INFO(
+      "time step %g s%s; Zhai's stability limit at this speed %g s (%s%s); %d contact "
+      "thread%s",
+      scenario_.dt_s, scenario_.automatic_time_step ? " (dt_s: auto)" : "", scenario_.step_limit_s,
+      scenario_.step_limit_mechanism.c_str(),
+      scenario_.solver.integrator == IntegratorKind::kNewmark ? ", not binding on Newmark" : "",
+      simulation_->threads(), simulation_->threads() == 1 ? "" : "s");
   if (recording_) {
     ROS_INFO("recording to '%s' at %g Hz%s", recording_->path().c_str(),
              1.0 / (bag_every_ * scenario_.dt_s), options_.bag_lz4 ? " (LZ4)" : "");
