@@ -71,14 +71,14 @@ Fastsim::Fastsim(const FastsimSettings& settings) : settings_(settings) {
     column.x_mid = i == 0 ? 1 - 0.5 / cells : column.x + 1.0 / cells;
     const double depth = 1 - column.x * column.x;
     column.bound = parabolic ? depth : std::sqrt(depth);
+    column.inverse_bound = 1 / column.bound;
     column_sum += column.bound;
   }
   columns_[0].inverse_previous = columns_[0].inverse_mean_quarter = 0;
-  columns_[0].inverse_bound = 1 / columns_[0].bound;
   for (int i = 1; i < cells; ++i) {
-    columns_[i].inverse_previous = 1 / columns_[i - 1].bound;
-    columns_[i].inverse_bound = 1 / columns_[i].bound;
-    columns_[i].inverse_mean_quarter = 0.25 * (1 / columns_[i - 1].bound + 1 / columns_[i].bound);
+    columns_[i].inverse_previous = columns_[i - 1].inverse_bound;
+    columns_[i].inverse_mean_quarter =
+        0.25 * (columns_[i].inverse_previous + columns_[i].inverse_bound);
   }
   strips_.resize(strips);
   const double strip_width = 2.0 / strips;

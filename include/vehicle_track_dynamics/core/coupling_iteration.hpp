@@ -251,11 +251,16 @@ class CouplingIteration {
               aitken_factor *= -last_residual.dot(residual_change) / squared;
             }
           }
-          Eigen::Map<Vector>(current.data()) += aitken_factor * change;
+          relax(result.forces, aitken_factor, current);
           break;
         }
         case CouplingUpdate::kQuasiNewton:
-          quasiNewtonUpdate(secants, corrected, change, current);
+          // Without secant pairs there is no Jacobian yet: the step is relaxed.
+          if (secants.pairs == 0) {
+            relax(result.forces, settings_.relaxation, current);
+          } else {
+            quasiNewtonUpdate(secants, corrected, change, current);
+          }
           break;
       }
       last_residual = change;
@@ -266,10 +271,10 @@ class CouplingIteration {
   const CouplingSettings& settings() const { return settings_; }
 
  private:
-  /// IQN-ILS: alpha minimises |V alpha + r| over the secant pairs (V the residual changes), and
-  /// F = Ftilde + W alpha (W the corrected-force changes); without pairs, relaxation. Pairs
-  /// that are nearly dependent on the others are left out (column-pivoting QR, relative
-  /// threshold kQuasiNewtonRankThreshold).
+  /// IQN-ILS: alpha minimises |V alpha + r| over the secant pairs (V the residual changes, at
+  /// least one pair), and F = Ftilde + W alpha (W the corrected-force changes). Pairs that are
+  /// nearly dependent on the others are left out (column-pivoting QR, relative threshold
+  /// kQuasiNewtonRankThreshold).
   template <std::size_t N>
   void quasiNewtonUpdate(const SecantHistory<N>& secants,
                          const Eigen::Matrix<double, static_cast<int>(N), 1>& corrected,
@@ -277,10 +282,6 @@ class CouplingIteration {
                          std::array<double, N>& current) const {
     using Vector = Eigen::Matrix<double, static_cast<int>(N), 1>;
     Eigen::Map<Vector> applied(current.data());
-    if (secants.pairs == 0) {
-      applied += settings_.relaxation * change;
-      return;
-    }
     if constexpr (N == 1) {
       // One channel, one pair: the least squares is the secant step.
       const double slope = secants.residual_changes(0, 0);
