@@ -165,6 +165,7 @@ if(CATKIN_ENABLE_TESTING)
       test_units
       test_config
       test_zhai_integrator
+      test_newmark_integrator
       test_vehicle_model
       test_track_model
       test_simulation

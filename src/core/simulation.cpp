@@ -82,6 +82,7 @@ Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario)
   state.track_predictor = {state.track.x, state.track.v,
                            TrackBlock::Zero(track_dof::kPerMode, track.modes())};
   state.predictor = ForcePredictorBank<kForceChannels>(scenario_.solver.predictor);
+  state.rail_workspace = newmark_track_.railResponseWorkspace();
 
   // Static rail deflection under the static wheel loads, then the contact reference there, on
   // the ideal track: the reference is the nominal state, not the irregular one.
@@ -163,24 +164,33 @@ void Simulation::advanceKinematics(SimulationState& state) const {
   models_.track.modeShapes(state.track, positions.data(), vehicle_dof::kWheelsets,
                            state.wheel_shapes);
   models_.irregularity.atWheels(positions.data(), scenario_.speed_mps, state.irregularity);
+  if (scenario_.solver.integrator == IntegratorKind::kNewmark) {
+    newmark_track_.freeRailMotions(state.track_predictor, state.wheel_shapes,
+                                   state.free_rails.data());
+  }
 }
 
 void Simulation::evaluateContacts(SimulationState& state) const {
+  RailMotionSet rails;
+  contact_.railMotions(state.track, state.wheel_shapes, rails);
+  evaluateContactsAt(state, rails);
+}
+
+void Simulation::evaluateContactsAt(SimulationState& state, const RailMotionSet& rails) const {
   if (team_->size() == 1) {
-    contact_.evaluateContacts(state.vehicle, state.track, scenario_.speed_mps, state.wheel_shapes,
-                              state.irregularity, state.contacts);
+    contact_.evaluateWheelsets(state.vehicle, rails, scenario_.speed_mps, state.irregularity,
+                               state.contacts, 0, 1);
     return;
   }
-  // The rails' motion is read here, on the thread that has just written the track state, so the
-  // members read only these 8 sections and not the track's modal arrays. A member's exception
-  // (a ModelError from the contact) is carried back to this thread.
+  // The rails' motion is read on this thread, which has just written the state, so the members
+  // read only these 8 sections and not the track's modal arrays. A member's exception (a
+  // ModelError from the contact) is carried back to this thread.
   struct Context {
     const Simulation* simulation;
     SimulationState* state;
-    RailMotionSet rails;
+    const RailMotionSet& rails;
     std::array<std::exception_ptr, vehicle_dof::kWheelsets> errors;
-  } context{this, &state, {}, {}};
-  contact_.railMotions(state.track, state.wheel_shapes, context.rails);
+  } context{this, &state, rails, {}};
   team_->run(
       [](void* opaque, int member) {
         Context& c = *static_cast<Context*>(opaque);
@@ -216,6 +226,15 @@ void Simulation::applyForces(const WheelContactSet& wheels, SimulationState& sta
   }
 }
 
+void Simulation::respondAtContacts(const WheelContactSet& wheels, SimulationState& state,
+                                   RailMotionSet& rails) const {
+  contact_.assembleForces(wheels, state.vehicle_centre_x_m, state.vehicle_force, state.rail_loads);
+  models_.vehicle.addGyroscopicForces(state.vehicle.v, scenario_.speed_mps, state.vehicle_force);
+  newmark_vehicle_.respondAtWheelsets(state.vehicle_predictor, state.vehicle_force, state.vehicle);
+  newmark_track_.railResponse(state.wheel_shapes, state.rail_loads.data(), state.free_rails.data(),
+                              state.rail_workspace, rails.data());
+}
+
 void Simulation::step(SimulationState& state) const {
   advanceKinematics(state);
   if (scenario_.solver.method == CouplingMethod::kDirect) {
@@ -235,19 +254,31 @@ void Simulation::step(SimulationState& state) const {
     }
     // Steps 5-9: solve the subsystems for the applied forces, correct them with the
     // wheel-rail model at the new response.
-    auto correct = [this, &state](const ForceChannels& forces) {
+    // With Newmark the subsystems are affine in the forces within the step, so an iteration
+    // needs their response only where the contact reads it; the full state is solved once, for
+    // the corrected forces of the last evaluation. Zhai's x_n, v_n do not depend on F_n: there
+    // the state is the response to the last applied forces, as in the paper.
+    const bool newmark = scenario_.solver.integrator == IntegratorKind::kNewmark;
+    auto correct = [this, &state, newmark](const ForceChannels& forces) {
       state.applied = state.contacts;
       for (int i = 0; i < kWheels; ++i) {
         state.applied[i].force_on_wheel_n.y() = forces[lateralChannel(i)];
         state.applied[i].force_on_wheel_n.z() = forces[verticalChannel(i)];
       }
-      applyForces(state.applied, state);
-      evaluateContacts(state);
+      if (newmark) {
+        RailMotionSet rails;
+        respondAtContacts(state.applied, state, rails);
+        evaluateContactsAt(state, rails);
+      } else {
+        applyForces(state.applied, state);
+        evaluateContacts(state);
+      }
       return channelsOf(state.contacts);
     };
     const CouplingResult<kForceChannels> result =
         iteration_.iterate(state.start, correct, state.vehicle.time_s, state.vehicle.step,
                            channelNames(), &state.secants);
+    if (newmark) applyForces(state.contacts, state);
     state.converged = result.forces;
     state.evaluations = result.evaluations;
     state.residual = result.residual;

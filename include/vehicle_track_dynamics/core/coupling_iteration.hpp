@@ -288,18 +288,17 @@ class CouplingIteration {
       const double alpha = slope != 0.0 ? -change(0) / slope : 0.0;
       applied(0) = corrected(0) + secants.corrected_changes(0, 0) * alpha;
     } else {
-      // Fixed size with the unused pairs zero (a zero column is never a pivot, and its alpha is
-      // 0): no dynamic sizes, so nothing to allocate.
-      using Matrix = typename SecantHistory<N>::Matrix;
-      const int unused = SecantHistory<N>::kMaxPairs - secants.pairs;
-      Matrix residual_changes = secants.residual_changes;
-      Matrix corrected_changes = secants.corrected_changes;
-      residual_changes.rightCols(unused).setZero();
-      corrected_changes.rightCols(unused).setZero();
-      Eigen::ColPivHouseholderQR<Matrix> qr(residual_changes);
+      // The pairs in use only, in storage of fixed maximum size: nothing to allocate, and the
+      // factorisation costs what the pairs need.
+      constexpr int rows = static_cast<int>(N), most = SecantHistory<N>::kMaxPairs;
+      using Pairs = Eigen::Matrix<double, rows, Eigen::Dynamic, Eigen::ColMajor, rows, most>;
+      const Pairs residual_changes = secants.residual_changes.leftCols(secants.pairs);
+      Eigen::ColPivHouseholderQR<Pairs> qr(residual_changes);
       qr.setThreshold(kQuasiNewtonRankThreshold);
-      const Vector alpha = qr.solve(-change);
-      applied = corrected + corrected_changes * alpha;
+      const Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, most, 1> alpha =
+          qr.solve(-change);
+      applied = corrected;
+      applied.noalias() += secants.corrected_changes.leftCols(secants.pairs) * alpha;
     }
   }
 

@@ -13,7 +13,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <vector>
 
 #include "vehicle_track_dynamics/core/track_model.hpp"
 #include "vehicle_track_dynamics/core/vehicle_model.hpp"
@@ -32,20 +31,41 @@ struct NewmarkPredictor {
   Storage free_acceleration;
 };
 
+/// Scratch of NewmarkTrackSolver::railResponse(): the rail rows of the modal force and of the
+/// acceleration it causes. Kept in the simulation state, so that the solver stays immutable and
+/// a step allocates nothing.
+struct RailResponseWorkspace {
+  Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor> force;
+  Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor> acceleration;
+};
+
 /// a = (M + gamma h C + beta h^2 K)^-1 (F - F_static - C vt - K xt) for the vehicle.
 class NewmarkVehicleSolver {
  public:
+  /// The wheelsets' DOFs, the last of the vehicle's: the wheel-rail forces act on them alone.
+  static constexpr int kFirstWheelsetDof = vehicle_dof::index(vehicle_dof::kWheelset1, 0);
+  static constexpr int kWheelsetDofs = vehicle_dof::kWheelsets * vehicle_dof::kPerBody;
+  static_assert(kFirstWheelsetDof + kWheelsetDofs == vehicle_dof::kCount,
+                "the wheelsets are the vehicle's last bodies");
+
   NewmarkVehicleSolver(const VehicleModel& vehicle, double dt_s);
   /// Sets predictor.free_acceleration from predictor.x and predictor.v.
   void respondToPredictor(NewmarkPredictor<VehicleVector>& predictor) const;
   /// a = S^-1 F + predictor.free_acceleration.
   void solveAcceleration(const NewmarkPredictor<VehicleVector>& predictor, const VehicleVector& f,
                          VehicleVector& a) const;
+  /// The wheelsets' a, x and v of completeStep() for a force f that is zero outside the
+  /// wheelsets' DOFs, which are all the wheel-rail model reads; the other bodies are left as
+  /// they are. A 20 x 20 product instead of the 35 x 35 one and the full update.
+  void respondAtWheelsets(const NewmarkPredictor<VehicleVector>& predictor, const VehicleVector& f,
+                          VehicleState& state) const;
 
  private:
-  VehicleMatrix inverse_effective_;            // S^-1
-  VehicleMatrix inverse_effective_stiffness_;  // S^-1 K
-  VehicleMatrix inverse_effective_damping_;    // S^-1 C
+  double dt_;
+  Eigen::Matrix<double, kWheelsetDofs, kWheelsetDofs> wheelset_inverse_;  // S^-1 of the wheelsets
+  VehicleMatrix inverse_effective_;                                       // S^-1
+  VehicleMatrix inverse_effective_stiffness_;                             // S^-1 K
+  VehicleMatrix inverse_effective_damping_;                               // S^-1 C
   VehicleVector static_force_;
 };
 
@@ -59,11 +79,31 @@ class NewmarkTrackSolver {
   void solveAcceleration(const NewmarkPredictor<TrackBlock>& predictor, const TrackBlock& f,
                          TrackBlock& a) const;
 
+  /// Both rails' motion at the sections of the vehicle's wheelsets, shapes.row(w)
+  /// (rails[2 w + side]), without rail loads: x = xt + beta h^2 a_free, v = vt + gamma h a_free.
+  /// Once per step.
+  void freeRailMotions(const NewmarkPredictor<TrackBlock>& predictor, const ModeShapes& shapes,
+                       RailSectionMotion* rails) const;
+  /// The rails' motion at the same sections under the loads (2 w + side, each at its wheelset's
+  /// section): free + the response of the rail DOFs alone, sum_k s_j(k) R_k f_k with R_k the
+  /// rail rows and columns of S_k^-1 (the loads act on the rails only). It equals completeStep()
+  /// with assembleWheelsetLoads() followed by railMotion(), to rounding, without the sleeper
+  /// rows, the full state update or the 9 x 9 blocks.
+  void railResponse(const ModeShapes& shapes, const RailLoad* loads, const RailSectionMotion* free,
+                    RailResponseWorkspace& workspace, RailSectionMotion* rails) const;
+  /// A workspace sized for railResponse().
+  RailResponseWorkspace railResponseWorkspace() const;
+
  private:
-  // Per block k: S_k^-1, and [S_k^-1 K_k | S_k^-1 C], which maps -(xt, vt) to the free
-  // acceleration.
-  std::vector<Eigen::Matrix<double, track_dof::kPerMode, track_dof::kPerMode>> inverses_;
-  std::vector<Eigen::Matrix<double, track_dof::kPerMode, 2 * track_dof::kPerMode>> responses_;
+  static constexpr int kRailDofs = 6;  // left y, z, phi; right y, z, phi: the first rows
+  double dt_;
+  double load_scale_;
+  // Per block k, as rows over k (column k - 1), so that every product is a few vectorised
+  // passes over the wavenumbers: entry (r, c) of S_k^-1 at row 9 r + c, and of
+  // [S_k^-1 K_k | S_k^-1 C], which maps -(xt, vt) to the free acceleration, at row 18 r + c.
+  using EntryRows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  EntryRows inverse_entries_;
+  EntryRows response_entries_;
 };
 
 class NewmarkIntegrator {

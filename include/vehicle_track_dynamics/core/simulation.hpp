@@ -59,6 +59,9 @@ struct SimulationState {
   TrackState track;
   NewmarkPredictor<VehicleVector> vehicle_predictor;  ///< used by the newmark integrator only
   NewmarkPredictor<TrackBlock> track_predictor;
+  /// Newmark: the rails at the wheels without this step's wheel-rail loads (formed once a step).
+  RailMotionSet free_rails{};
+  RailResponseWorkspace rail_workspace;  ///< Newmark's iteration: scratch
   /// Car-body centre on the track; x = 0 is the leading wheelset's position at t = 0.
   double vehicle_centre_x_m = 0.0;
   ModeShapes wheel_shapes;  ///< track mode shapes at each wheelset (row w)
@@ -119,8 +122,15 @@ class Simulation {
   void advanceKinematics(SimulationState& state) const;
   /// The subsystem response to the forces in `wheels` (the paper's Step 5/8).
   void applyForces(const WheelContactSet& wheels, SimulationState& state) const;
+  /// Newmark's iteration: the response to the forces in `wheels` where the wheel-rail model
+  /// reads it, the wheelsets' DOFs (into state.vehicle) and the rails at the wheels, without the
+  /// full solve. The subsystems are affine in these forces within a step.
+  void respondAtContacts(const WheelContactSet& wheels, SimulationState& state,
+                         RailMotionSet& rails) const;
   /// The wheel-rail model at the current x_n, v_n (Step 6/7).
   void evaluateContacts(SimulationState& state) const;
+  /// The same with the rails' motion at the wheels given.
+  void evaluateContactsAt(SimulationState& state, const RailMotionSet& rails) const;
   void checkFinite(const SimulationState& state) const;
   /// Throws DivergenceError once a perturbation of the creep forces could have grown by
   /// kMaxCreepGrowth over consecutive steps whose creep damping is beyond the step's stability

@@ -91,6 +91,9 @@ class TrackModel {
   int sleepers() const { return sleepers_; }
   double windowLength() const { return window_length_m_; }
   double sleeperSpacing() const { return parameters_.sleeper.spacing_m; }
+  /// Generalized force of wavenumber k per unit rail load and unit mode shape sin(k pi x / L):
+  /// a load F at a section with shapes s_k adds modalLoadScale() F s_k to block k.
+  double modalLoadScale() const { return load_scale_; }
 
   /// Block mass (diagonal, per wavenumber), stiffness and damping of wavenumber k (1-based).
   const Eigen::Matrix<double, track_dof::kPerMode, 1>& blockMass() const { return block_mass_; }
