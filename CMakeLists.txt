@@ -65,30 +65,30 @@ catkin_package(
 # ---------------------------------------------------------------------------
 # Core library: physics only. Eigen and yaml-cpp, no ROS headers.
 add_library(vehicle_track_dynamics_core
-  src/core/errors.cpp
-  src/core/units.cpp
-  src/core/parameter_table.cpp
-  src/core/vehicle_parameters.cpp
-  src/core/track_parameters.cpp
-  src/core/zhai_integrator.cpp
-  src/core/vehicle_model.cpp
-  src/core/track_model.cpp
-  src/core/hertz_normal_force.cpp
-  src/core/profile.cpp
-  src/core/contact_geometry.cpp
-  src/core/hertz_ellipse.cpp
-  src/core/kalker_coefficients.cpp
-  src/core/fastsim.cpp
-  src/core/wheel_rail_contact.cpp
-  src/core/default_models.cpp
-  src/core/track_irregularity.cpp
-  src/core/force_predictor.cpp
-  src/core/coupling_iteration.cpp
-  src/core/newmark_integrator.cpp
-  src/core/step_limit.cpp
-  src/core/worker_team.cpp
-  src/core/scenario.cpp
-  src/core/simulation.cpp
+  src/core/common/errors.cpp
+  src/core/common/exit_code.cpp
+  src/core/common/units.cpp
+  src/core/common/parameter_table.cpp
+  src/core/common/worker_team.cpp
+  src/core/vehicle/vehicle_parameters.cpp
+  src/core/vehicle/vehicle_model.cpp
+  src/core/track/track_parameters.cpp
+  src/core/track/track_model.cpp
+  src/core/track/track_irregularity.cpp
+  src/core/contact/hertz_normal_force.cpp
+  src/core/contact/profile.cpp
+  src/core/contact/contact_geometry.cpp
+  src/core/contact/hertz_ellipse.cpp
+  src/core/contact/kalker_coefficients.cpp
+  src/core/contact/fastsim.cpp
+  src/core/contact/wheel_rail_contact.cpp
+  src/core/integration/zhai_integrator.cpp
+  src/core/integration/newmark_integrator.cpp
+  src/core/coupling/force_predictor.cpp
+  src/core/coupling/coupling_iteration.cpp
+  src/core/coupling/step_limit.cpp
+  src/core/coupling/scenario.cpp
+  src/core/coupling/simulation.cpp
 )
 target_include_directories(vehicle_track_dynamics_core PUBLIC include)
 target_link_libraries(vehicle_track_dynamics_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads)
@@ -98,6 +98,7 @@ target_compile_definitions(vehicle_track_dynamics_core PUBLIC EIGEN_MPL2_ONLY)
 # Tools
 # Independent reference solutions for tests and the validation report (not used by the physics).
 add_library(vehicle_track_dynamics_validation
+  src/validation/default_models.cpp
   src/validation/discrete_support_beam.cpp
   src/validation/window_check.cpp
   src/validation/fastsim_study.cpp
@@ -153,7 +154,7 @@ if(benchmark_FOUND)
   add_executable(core_benchmark benchmark/core_benchmark.cpp benchmark/hertz_benchmark.cpp
     benchmark/fastsim_benchmark.cpp benchmark/irregularity_benchmark.cpp
     benchmark/predictor_benchmark.cpp)
-  target_link_libraries(core_benchmark vehicle_track_dynamics_core benchmark::benchmark)
+  target_link_libraries(core_benchmark vehicle_track_dynamics_validation benchmark::benchmark)
   target_compile_definitions(core_benchmark PRIVATE VTD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()
 
@@ -166,6 +167,8 @@ if(CATKIN_ENABLE_TESTING)
       test_config
       test_zhai_integrator
       test_newmark_integrator
+      test_layering
+      test_exit_code
       test_vehicle_model
       test_track_model
       test_simulation

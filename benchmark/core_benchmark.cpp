@@ -4,11 +4,11 @@
 
 #include <array>
 
-#include "vehicle_track_dynamics/core/default_models.hpp"
-#include "vehicle_track_dynamics/core/simulation.hpp"
-#include "vehicle_track_dynamics/core/track_model.hpp"
-#include "vehicle_track_dynamics/core/vehicle_model.hpp"
-#include "vehicle_track_dynamics/core/worker_team.hpp"
+#include "vehicle_track_dynamics/core/common/worker_team.hpp"
+#include "vehicle_track_dynamics/core/coupling/simulation.hpp"
+#include "vehicle_track_dynamics/core/track/track_model.hpp"
+#include "vehicle_track_dynamics/core/vehicle/vehicle_model.hpp"
+#include "vehicle_track_dynamics/validation/default_models.hpp"
 
 namespace {
 

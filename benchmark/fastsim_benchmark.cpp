@@ -6,7 +6,7 @@
 
 #include <array>
 
-#include "vehicle_track_dynamics/core/fastsim.hpp"
+#include "vehicle_track_dynamics/core/contact/fastsim.hpp"
 
 namespace {
 

@@ -4,7 +4,7 @@
 
 #include <array>
 
-#include "vehicle_track_dynamics/core/hertz_ellipse.hpp"
+#include "vehicle_track_dynamics/core/contact/hertz_ellipse.hpp"
 
 namespace {
 

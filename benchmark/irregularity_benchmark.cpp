@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "vehicle_track_dynamics/core/track_irregularity.hpp"
+#include "vehicle_track_dynamics/core/track/track_irregularity.hpp"
 
 namespace {
 
@@ -50,11 +50,11 @@ BENCHMARK(BM_TrackIrregularityAtScattered);
 void BM_TrackIrregularityAtWheels(benchmark::State& bench) {
   const TrackIrregularity irregularity =
       TrackIrregularity::fromSpectrum(Spectrum::kChinaHighSpeed, 2.0, 200.0, 20000.0, 1);
-  IrregularitySet wheels;
+  std::array<RailIrregularity, 8> wheels;
   double x0 = 20.0;
   for (auto _ : bench) {
     const std::array<double, 4> x{x0 + 17.5, x0 + 15.0, x0 + 2.5, x0};
-    irregularity.atWheels(x.data(), 55.6, wheels);
+    irregularity.atWheels(x.data(), 4, 55.6, wheels.data());
     benchmark::DoNotOptimize(wheels);
     x0 += 5.56e-4;
   }

@@ -5,8 +5,8 @@
 #include <array>
 #include <cmath>
 
-#include "vehicle_track_dynamics/core/coupling_iteration.hpp"
-#include "vehicle_track_dynamics/core/force_predictor.hpp"
+#include "vehicle_track_dynamics/core/coupling/coupling_iteration.hpp"
+#include "vehicle_track_dynamics/core/coupling/force_predictor.hpp"
 
 namespace {
 

@@ -2,7 +2,7 @@
 
 #include <rosbag/exceptions.h>
 
-#include "vehicle_track_dynamics/core/errors.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
 
 namespace vtd {
 

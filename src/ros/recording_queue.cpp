@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "vehicle_track_dynamics/core/errors.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
 
 namespace vtd {
 

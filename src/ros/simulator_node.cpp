@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <thread>
 
-#include "vehicle_track_dynamics/core/coupling_iteration.hpp"
-#include "vehicle_track_dynamics/core/errors.hpp"
-#include "vehicle_track_dynamics/tools/simulate_tool.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/common/exit_code.hpp"
+#include "vehicle_track_dynamics/core/coupling/coupling_iteration.hpp"
 
 #ifndef VTD_DEFAULT_SCENARIO
 #define VTD_DEFAULT_SCENARIO "config/scenarios/periodic_alignment.yaml"
@@ -289,11 +289,11 @@ int SimulatorNode::run() {
   pace_base_time_s_ = measure_time_s_ = state_.vehicle.time_s;
   measure_step_ = state_.vehicle.step;
 
-  int exit_code = tools::kExitOk;
+  int exit_code = kExitOk;
   try {
     for (;;) {
       if (stop_requested_.load(std::memory_order_relaxed) || !ros::ok()) {
-        exit_code = tools::kExitInterrupted;
+        exit_code = kExitInterrupted;
         break;
       }
       if (reset_requested_.load(std::memory_order_acquire)) restart("reset");
@@ -320,7 +320,7 @@ int SimulatorNode::run() {
   }
   closeOutputs();
   ROS_INFO("%s: simulated_time_s=%.6f steps=%ld",
-           exit_code == tools::kExitOk ? "scenario finished" : "interrupted", state_.vehicle.time_s,
+           exit_code == kExitOk ? "scenario finished" : "interrupted", state_.vehicle.time_s,
            state_.vehicle.step);
   return exit_code;
 }
@@ -504,21 +504,21 @@ int runSimulatorNode(const std::atomic<bool>& stop_requested) {
     return simulator.run();
   } catch (const ConfigError& e) {
     ROS_FATAL("invalid input:\n%s", e.what());
-    return tools::kExitBadInput;
-  } catch (const ModelError& e) {
-    ROS_FATAL("no model can be built: %s", e.what());
-    return tools::kExitBadInput;
+    return exitCodeOf(e, RunPhase::kSetUp);
   } catch (const DivergenceError& e) {
     ROS_FATAL("diverged at t = %.6f s, step %ld, quantity %s; outputs closed: %s", e.time_s(),
               e.step(), e.quantity().c_str(), e.what());
-    return tools::kExitFailed;
+    return exitCodeOf(e, RunPhase::kRunning);
   } catch (const ConvergenceError& e) {
     ROS_FATAL("the coupling iteration did not converge at t = %.6f s, step %ld; outputs closed: %s",
               e.time_s(), e.step(), e.what());
-    return tools::kExitFailed;
+    return exitCodeOf(e, RunPhase::kRunning);
+  } catch (const ModelError& e) {
+    ROS_FATAL("%s: %s", running ? "the model failed" : "no model can be built", e.what());
+    return exitCodeOf(e, running ? RunPhase::kRunning : RunPhase::kSetUp);
   } catch (const std::exception& e) {
     ROS_FATAL("%s", e.what());
-    return running ? tools::kExitFailed : tools::kExitBadInput;
+    return exitCodeOf(e, running ? RunPhase::kRunning : RunPhase::kSetUp);
   }
 }
 

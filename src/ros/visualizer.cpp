@@ -4,11 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "vehicle_track_dynamics/core/errors.hpp"
-#include "vehicle_track_dynamics/core/scenario.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/common/exit_code.hpp"
+#include "vehicle_track_dynamics/core/coupling/scenario.hpp"
 #include "vehicle_track_dynamics/ros/bag_recorder.hpp"
 #include "vehicle_track_dynamics/ros/simulator_node.hpp"
-#include "vehicle_track_dynamics/tools/simulate_tool.hpp"
 
 namespace vtd {
 
@@ -343,19 +343,21 @@ int runVisualizerNode() {
   // Started here, not by the first NodeHandle: otherwise destroying the handles during
   // stack unwinding would shut ROS (and its logging) down before ROS_FATAL is written.
   ros::start();
+  bool running = false;
   try {
     ros::NodeHandle node;
     ros::NodeHandle private_node("~");
     const VisualizerOptions options = readVisualizerOptions(node, private_node);
     Visualizer visualizer(node, options);
+    running = true;
     ros::spin();
-    return tools::kExitOk;
+    return kExitOk;
   } catch (const ConfigError& e) {
     ROS_FATAL("invalid input:\n%s", e.what());
-    return tools::kExitBadInput;
+    return exitCodeOf(e, RunPhase::kSetUp);
   } catch (const std::exception& e) {
     ROS_FATAL("%s", e.what());
-    return tools::kExitFailed;
+    return exitCodeOf(e, running ? RunPhase::kRunning : RunPhase::kSetUp);
   }
 }
 

@@ -3,7 +3,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "vehicle_track_dynamics/core/errors.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
 
 namespace vtd {
 namespace {

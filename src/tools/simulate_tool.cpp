@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "vehicle_track_dynamics/core/errors.hpp"
-#include "vehicle_track_dynamics/core/simulation.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/coupling/simulation.hpp"
 #include "vehicle_track_dynamics/ros/bag_recorder.hpp"
 #include "vehicle_track_dynamics/tools/csv_writer.hpp"
 
@@ -227,10 +227,10 @@ int runSimulateTool(int argc, char** argv, std::ostream& out, std::ostream& err)
     }
   } catch (const ConfigError& e) {
     err << "simulate: invalid input:\n" << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const Error& e) {
+    return exitCodeOf(e, RunPhase::kSetUp);
+  } catch (const std::exception& e) {
     err << "simulate: " << e.what() << "\n";
-    return kExitBadInput;
+    return exitCodeOf(e, RunPhase::kSetUp);
   }
 
   g_stop_requested = false;
@@ -269,18 +269,14 @@ int runSimulateTool(int argc, char** argv, std::ostream& out, std::ostream& err)
         progress.update(state.vehicle.time_s, wall_s);
       }
     }
-  } catch (const DivergenceError& e) {
-    outcome.status = "diverged";
+  } catch (const std::exception& e) {
+    outcome.status = dynamic_cast<const DivergenceError*>(&e)    ? "diverged"
+                     : dynamic_cast<const ConvergenceError*>(&e) ? "not_converged"
+                     : dynamic_cast<const ModelError*>(&e)       ? "model_error"
+                     : dynamic_cast<const Error*>(&e)            ? "output_error"
+                                                                 : "error";
     outcome.error = e.what();
-    exit_code = kExitFailed;
-  } catch (const ConvergenceError& e) {
-    outcome.status = "not_converged";
-    outcome.error = e.what();
-    exit_code = kExitFailed;
-  } catch (const Error& e) {
-    outcome.status = "output_error";
-    outcome.error = e.what();
-    exit_code = kExitFailed;
+    exit_code = exitCodeOf(e, RunPhase::kRunning);
   }
   outcome.wall_time_s = wall();
   outcome.cpu_time_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;

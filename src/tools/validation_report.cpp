@@ -8,10 +8,10 @@
 #include <iostream>
 #include <string>
 
-#include "vehicle_track_dynamics/core/default_models.hpp"
-#include "vehicle_track_dynamics/core/errors.hpp"
-#include "vehicle_track_dynamics/core/simulation.hpp"
-#include "vehicle_track_dynamics/core/step_limit.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/coupling/simulation.hpp"
+#include "vehicle_track_dynamics/core/coupling/step_limit.hpp"
+#include "vehicle_track_dynamics/validation/default_models.hpp"
 #include "vehicle_track_dynamics/validation/discrete_support_beam.hpp"
 #include "vehicle_track_dynamics/validation/fastsim_study.hpp"
 #include "vehicle_track_dynamics/validation/table_check.hpp"

@@ -13,15 +13,16 @@
 #include <variant>
 #include <vector>
 
-#include "vehicle_track_dynamics/core/contact_geometry.hpp"
-#include "vehicle_track_dynamics/core/errors.hpp"
-#include "vehicle_track_dynamics/core/hertz_normal_force.hpp"
-#include "vehicle_track_dynamics/core/profile.hpp"
-#include "vehicle_track_dynamics/core/track_model.hpp"
-#include "vehicle_track_dynamics/core/track_parameters.hpp"
-#include "vehicle_track_dynamics/core/vehicle_model.hpp"
-#include "vehicle_track_dynamics/core/vehicle_parameters.hpp"
-#include "vehicle_track_dynamics/core/wheel_rail_contact.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/common/exit_code.hpp"
+#include "vehicle_track_dynamics/core/contact/contact_geometry.hpp"
+#include "vehicle_track_dynamics/core/contact/hertz_normal_force.hpp"
+#include "vehicle_track_dynamics/core/contact/profile.hpp"
+#include "vehicle_track_dynamics/core/contact/wheel_rail_contact.hpp"
+#include "vehicle_track_dynamics/core/track/track_model.hpp"
+#include "vehicle_track_dynamics/core/track/track_parameters.hpp"
+#include "vehicle_track_dynamics/core/vehicle/vehicle_model.hpp"
+#include "vehicle_track_dynamics/core/vehicle/vehicle_parameters.hpp"
 
 // The package's source directory (set by the CMake); the default profiles live under it.
 #ifndef VTD_PACKAGE_DIR
@@ -567,12 +568,12 @@ int runWheelRailContactTool(int argc, char** argv, std::ostream& out, std::ostre
   if (argc < 2) {
     err << kProgram << ": missing subcommand (geometry or quasistatic); see '" << kProgram
         << " --help'\n";
-    return 2;
+    return kExitBadInput;
   }
   const std::string subcommand = argv[1];
   if (subcommand == "--help" || subcommand == "-h") {
     printUsage(out);
-    return 0;
+    return kExitOk;
   }
   Command command;
   if (subcommand == "geometry") {
@@ -582,7 +583,7 @@ int runWheelRailContactTool(int argc, char** argv, std::ostream& out, std::ostre
   } else {
     err << kProgram << ": unknown subcommand '" << subcommand
         << "' (expected geometry or quasistatic); see '" << kProgram << " --help'\n";
-    return 2;
+    return kExitBadInput;
   }
   const std::string prefix = std::string(kProgram) + " " + commandName(command) + ": ";
 
@@ -590,26 +591,30 @@ int runWheelRailContactTool(int argc, char** argv, std::ostream& out, std::ostre
   try {
     if (!parseOptions(argc, argv, 2, command, options)) {
       printCommandUsage(out, command);
-      return 0;
+      return kExitOk;
     }
   } catch (const UsageError& error) {
     err << prefix << error.what() << "\nsee '" << kProgram << " " << commandName(command)
         << " --help'\n";
-    return 2;
+    return kExitBadInput;
   }
 
+  // Set-up: the profiles and the geometry; then the table is computed and written (a failure
+  // there is a failed run, exit_code.hpp).
+  RunPhase phase = RunPhase::kSetUp;
   try {
     const WheelRailGeometry geometry(Profile::load(options.wheel_file, ProfileKind::kWheel),
                                      Profile::load(options.rail_file, ProfileKind::kRail),
                                      pairSettings(options));
+    phase = RunPhase::kRunning;
     const Table table = command == Command::kGeometry ? geometryTable(geometry, options)
                                                       : quasistaticTable(geometry, options);
     std::ofstream file;
     if (!options.output_file.empty()) {
       file.open(options.output_file);
-      if (!file) {
+      if (!file) {  // a bad path is bad input, though it is found only now
         err << prefix << "cannot open '" << options.output_file << "' for --output\n";
-        return 2;
+        return kExitBadInput;
       }
     }
     std::ostream& sink = options.output_file.empty() ? out : file;
@@ -622,13 +627,13 @@ int runWheelRailContactTool(int argc, char** argv, std::ostream& out, std::ostre
     if (!sink) {
       err << prefix << "writing the output failed"
           << (options.output_file.empty() ? "" : " ('" + options.output_file + "')") << "\n";
-      return 2;
+      return kExitFailed;
     }
-    return 0;
-  } catch (const Error& error) {
+    return kExitOk;
+  } catch (const std::exception& error) {
     // ConfigError (profiles) and ModelError (geometry, contact) carry their context.
     err << prefix << error.what() << "\n";
-    return 2;
+    return exitCodeOf(error, phase);
   }
 }
 

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "vehicle_track_dynamics/core/kalker_coefficients.hpp"
+#include "vehicle_track_dynamics/core/contact/kalker_coefficients.hpp"
 
 namespace vtd::validation {
 namespace {

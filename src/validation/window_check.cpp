@@ -3,7 +3,8 @@
 #include <array>
 #include <cmath>
 
-#include "vehicle_track_dynamics/core/track_model.hpp"
+#include "vehicle_track_dynamics/core/integration/zhai_integrator.hpp"
+#include "vehicle_track_dynamics/core/track/track_model.hpp"
 
 namespace vtd::validation {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "vehicle_track_dynamics/core/scenario.hpp"
-#include "vehicle_track_dynamics/core/simulation.hpp"
+#include "vehicle_track_dynamics/core/coupling/scenario.hpp"
+#include "vehicle_track_dynamics/core/coupling/simulation.hpp"
 
 namespace vtd::testing {
 

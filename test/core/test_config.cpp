@@ -5,9 +5,9 @@
 #include <fstream>
 #include <string>
 
-#include "vehicle_track_dynamics/core/errors.hpp"
-#include "vehicle_track_dynamics/core/track_parameters.hpp"
-#include "vehicle_track_dynamics/core/vehicle_parameters.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/track/track_parameters.hpp"
+#include "vehicle_track_dynamics/core/vehicle/vehicle_parameters.hpp"
 
 namespace vtd {
 namespace {

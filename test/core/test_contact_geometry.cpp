@@ -11,7 +11,7 @@
 #include <memory>
 #include <random>
 
-#include "vehicle_track_dynamics/core/contact_geometry.hpp"
+#include "vehicle_track_dynamics/core/contact/contact_geometry.hpp"
 #include "vehicle_track_dynamics/validation/table_check.hpp"
 
 namespace vtd {

@@ -14,8 +14,8 @@
 #include <limits>
 #include <string>
 
-#include "vehicle_track_dynamics/core/coupling_iteration.hpp"
-#include "vehicle_track_dynamics/core/errors.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/coupling/coupling_iteration.hpp"
 
 namespace vtd {
 namespace {

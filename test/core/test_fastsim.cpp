@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "vehicle_track_dynamics/core/errors.hpp"
-#include "vehicle_track_dynamics/core/fastsim.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/contact/fastsim.hpp"
 #include "vehicle_track_dynamics/validation/reference_data.hpp"
 
 // Heap allocations are counted by the interposed malloc of allocation_counter.hpp.

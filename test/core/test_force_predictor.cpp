@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "vehicle_track_dynamics/core/errors.hpp"
-#include "vehicle_track_dynamics/core/force_predictor.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/coupling/force_predictor.hpp"
 #ifdef VTD_SOURCE_DIR
-#include "vehicle_track_dynamics/core/default_models.hpp"
-#include "vehicle_track_dynamics/core/simulation.hpp"
+#include "vehicle_track_dynamics/core/coupling/simulation.hpp"
+#include "vehicle_track_dynamics/validation/default_models.hpp"
 #endif
 
 // Heap allocations are counted by the interposed malloc of allocation_counter.hpp.

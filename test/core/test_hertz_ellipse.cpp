@@ -11,9 +11,9 @@
 #include <sstream>
 #include <string>
 
-#include "vehicle_track_dynamics/core/errors.hpp"
-#include "vehicle_track_dynamics/core/hertz_ellipse.hpp"
-#include "vehicle_track_dynamics/core/hertz_normal_force.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/contact/hertz_ellipse.hpp"
+#include "vehicle_track_dynamics/core/contact/hertz_normal_force.hpp"
 
 namespace vtd {
 namespace {

@@ -9,11 +9,11 @@
 #include <cmath>
 #include <random>
 
-#include "vehicle_track_dynamics/core/newmark_integrator.hpp"
-#include "vehicle_track_dynamics/core/track_model.hpp"
-#include "vehicle_track_dynamics/core/track_parameters.hpp"
-#include "vehicle_track_dynamics/core/vehicle_model.hpp"
-#include "vehicle_track_dynamics/core/vehicle_parameters.hpp"
+#include "vehicle_track_dynamics/core/integration/newmark_integrator.hpp"
+#include "vehicle_track_dynamics/core/track/track_model.hpp"
+#include "vehicle_track_dynamics/core/track/track_parameters.hpp"
+#include "vehicle_track_dynamics/core/vehicle/vehicle_model.hpp"
+#include "vehicle_track_dynamics/core/vehicle/vehicle_parameters.hpp"
 
 namespace vtd {
 namespace {

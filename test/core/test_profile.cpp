@@ -6,8 +6,8 @@
 #include <fstream>
 #include <string>
 
-#include "vehicle_track_dynamics/core/errors.hpp"
-#include "vehicle_track_dynamics/core/profile.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/contact/profile.hpp"
 
 namespace vtd {
 namespace {

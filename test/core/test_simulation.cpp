@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "scenario_fixture.hpp"
-#include "vehicle_track_dynamics/core/errors.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
 
 namespace vtd {
 namespace {

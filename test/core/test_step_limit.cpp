@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "scenario_fixture.hpp"
-#include "vehicle_track_dynamics/core/errors.hpp"
-#include "vehicle_track_dynamics/core/step_limit.hpp"
-#include "vehicle_track_dynamics/core/zhai_integrator.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/coupling/step_limit.hpp"
+#include "vehicle_track_dynamics/core/integration/zhai_integrator.hpp"
 
 namespace vtd {
 namespace {

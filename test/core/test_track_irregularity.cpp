@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "vehicle_track_dynamics/core/errors.hpp"
-#include "vehicle_track_dynamics/core/track_irregularity.hpp"
+#include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/track/track_irregularity.hpp"
 
 #include "allocation_counter.hpp"
 
@@ -606,8 +606,8 @@ TEST(TrackIrregularity, AtWheelsGivesEachWheelItsRailAndRatesVTimesSlope) {
       TrackIrregularity::fromSpectrum(Spectrum::kGermanLowInterference, 1.0, 80.0, 1000.0, 9);
   const std::array<double, 4> x{117.5, 115.0, 100.0, 97.5};
   const double speed = 200 / 3.6;
-  IrregularitySet wheels;
-  irregularity.atWheels(x.data(), speed, wheels);
+  std::array<RailIrregularity, 8> wheels;
+  irregularity.atWheels(x.data(), 4, speed, wheels.data());
   for (int w = 0; w < 4; ++w) {
     const IrregularitySample s = irregularity.at(x[w]);
     const RailIrregularity& left = wheels[2 * w];
@@ -645,14 +645,14 @@ TEST(TrackIrregularity, HotCallsDoNotAllocate) {
       TrackIrregularity::none(), TrackIrregularity::periodic(0.01, -0.01, 50.0, 0.0, 20.0),
       TrackIrregularity::fromSpectrum(Spectrum::kChinaHighSpeed, 2.0, 200.0, 1000.0, 1),
       TrackIrregularity::fromFile(kIrregularities + "/example_measured_synthetic.csv", 100.0)};
-  IrregularitySet wheels;
+  std::array<RailIrregularity, 8> wheels;
   double sink = 0.0;
   allocations = 0;
   counting = true;
   for (const TrackIrregularity& irregularity : kinds) {
     for (int n = 0; n < 10000; ++n) {
       const std::array<double, 4> x{17.5 + 0.01 * n, 15.0 + 0.01 * n, 2.5 + 0.01 * n, 0.01 * n};
-      irregularity.atWheels(x.data(), 55.6, wheels);
+      irregularity.atWheels(x.data(), 4, 55.6, wheels.data());
       sink += wheels[3].vertical_rate_mps + irregularity.at(0.02 * n).left_lateral_m;
     }
   }

@@ -9,7 +9,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "vehicle_track_dynamics/core/track_model.hpp"
+#include "vehicle_track_dynamics/core/integration/zhai_integrator.hpp"
+#include "vehicle_track_dynamics/core/track/track_model.hpp"
 #include "vehicle_track_dynamics/validation/discrete_support_beam.hpp"
 #include "vehicle_track_dynamics/validation/window_check.hpp"
 

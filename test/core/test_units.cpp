@@ -2,7 +2,7 @@
 // reason. Tolerance: exact up to one rounding (1e-15 relative).
 #include <gtest/gtest.h>
 
-#include "vehicle_track_dynamics/core/units.hpp"
+#include "vehicle_track_dynamics/core/common/units.hpp"
 
 namespace vtd {
 namespace {

@@ -6,7 +6,8 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "vehicle_track_dynamics/core/vehicle_model.hpp"
+#include "vehicle_track_dynamics/core/integration/zhai_integrator.hpp"
+#include "vehicle_track_dynamics/core/vehicle/vehicle_model.hpp"
 
 namespace vtd {
 namespace {

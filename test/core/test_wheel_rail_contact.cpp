@@ -8,7 +8,7 @@
 #include <cmath>
 #include <memory>
 
-#include "vehicle_track_dynamics/core/wheel_rail_contact.hpp"
+#include "vehicle_track_dynamics/core/contact/wheel_rail_contact.hpp"
 
 namespace vtd {
 namespace {

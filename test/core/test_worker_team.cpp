@@ -8,7 +8,7 @@
 #include <cstring>
 
 #include "scenario_fixture.hpp"
-#include "vehicle_track_dynamics/core/worker_team.hpp"
+#include "vehicle_track_dynamics/core/common/worker_team.hpp"
 
 namespace vtd {
 namespace {

@@ -7,7 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "vehicle_track_dynamics/core/zhai_integrator.hpp"
+#include "vehicle_track_dynamics/core/integration/zhai_integrator.hpp"
 
 namespace vtd {
 namespace {

@@ -9,7 +9,7 @@
 #include "vehicle_track_dynamics/VehicleState.h"
 #include "vehicle_track_dynamics/WheelRailContacts.h"
 #include "vehicle_track_dynamics/WheelsetStates.h"
-#include "vehicle_track_dynamics/core/simulation.hpp"
+#include "vehicle_track_dynamics/core/coupling/simulation.hpp"
 
 namespace vtd {
 namespace ros_conversions {

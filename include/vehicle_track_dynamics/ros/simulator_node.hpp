@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "vehicle_track_dynamics/core/simulation.hpp"
+#include "vehicle_track_dynamics/core/coupling/simulation.hpp"
 #include "vehicle_track_dynamics/ros/message_conversions.hpp"
 #include "vehicle_track_dynamics/ros/realtime_publisher.hpp"
 #include "vehicle_track_dynamics/ros/recording_queue.hpp"
@@ -67,7 +67,7 @@ class SimulatorNode {
   SimulatorNode& operator=(const SimulatorNode&) = delete;
 
   /// Runs until the scenario ends (without ~loop), a stop is requested or ROS shuts down.
-  /// Returns tools::kExitOk or tools::kExitInterrupted; throws DivergenceError,
+  /// Returns kExitOk or kExitInterrupted; throws DivergenceError,
   /// ConvergenceError or vtd::Error (bag) after closing the outputs.
   int run();
 
@@ -131,7 +131,7 @@ class SimulatorNode {
 };
 
 /// The node's whole life after ros::init: reads the parameters, runs, catches once, logs
-/// ROS_FATAL and returns the exit code of tools::ExitCode.
+/// ROS_FATAL and returns its ExitCode (core/common/exit_code.hpp).
 int runSimulatorNode(const std::atomic<bool>& stop_requested);
 
 }  // namespace vtd

@@ -17,7 +17,7 @@
 #include "vehicle_track_dynamics/VehicleState.h"
 #include "vehicle_track_dynamics/WheelRailContacts.h"
 #include "vehicle_track_dynamics/WheelsetStates.h"
-#include "vehicle_track_dynamics/core/track_irregularity.hpp"
+#include "vehicle_track_dynamics/core/track/track_irregularity.hpp"
 
 namespace vtd {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "vehicle_track_dynamics/core/simulation.hpp"
+#include "vehicle_track_dynamics/core/coupling/simulation.hpp"
 
 namespace vtd {
 

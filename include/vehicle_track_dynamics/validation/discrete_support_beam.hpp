@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "vehicle_track_dynamics/core/track_parameters.hpp"
+#include "vehicle_track_dynamics/core/track/track_parameters.hpp"
 
 namespace vtd::validation {
 

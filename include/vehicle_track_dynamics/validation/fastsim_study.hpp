@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "vehicle_track_dynamics/core/fastsim.hpp"
+#include "vehicle_track_dynamics/core/contact/fastsim.hpp"
 
 namespace vtd::validation {
 

@@ -2,7 +2,7 @@
 // run; shared by the test and the validation report.
 #pragma once
 
-#include "vehicle_track_dynamics/core/contact_geometry.hpp"
+#include "vehicle_track_dynamics/core/contact/contact_geometry.hpp"
 
 namespace vtd::validation {
 

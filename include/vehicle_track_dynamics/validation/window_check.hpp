@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "vehicle_track_dynamics/core/track_parameters.hpp"
+#include "vehicle_track_dynamics/core/track/track_parameters.hpp"
 
 namespace vtd::validation {
 

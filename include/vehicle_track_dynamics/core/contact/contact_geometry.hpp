@@ -1,0 +1,239 @@
+// Wheel-rail contact geometry with rail motion (paper Sec. 2.3, steps 1-5; Chen & Zhai 2004).
+//
+// For one wheel: the contact locus on the wheel (Eq. 19-20: for each lateral position on the
+// wheel profile, the point of the wheel's circle whose surface normal has no longitudinal
+// component), the rail profile moved into the absolute frame with the rail's displacement,
+// roll and irregularity (step 3), and the minimum vertical distance between them (Eq. 21),
+// refined between the profile samples. One contact point per wheel, plus, where the gap has a
+// second local minimum nearly as low (a near-conformal tread), that minimum too: the contact
+// model blends the two (docs/MODEL.md, "Two nearly equal gap minima").
+//
+// Frames: REP-103 track axes (x forward, y left, z up), origin on the track centre line at the
+// top-of-rail level of the undisplaced track. The right wheel is computed as the mirror image
+// of a left wheel, so one code path serves both.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vehicle_track_dynamics/core/contact/profile.hpp"
+
+namespace vtd {
+
+enum class WheelSide : int { kLeft = 0, kRight = 1 };
+
+/// How a wheelset sits on its track: profiles and placement.
+struct WheelRailPairSettings {
+  double nominal_wheel_radius_m = 0.43;  ///< r_0 at the taping line
+  double back_to_back_m = 1.360;         ///< distance between the flange backs
+  double gauge_m = 1.435;                ///< measured gauge_depth_m below the rail top
+  double gauge_depth_m = 0.014;
+  double rail_inclination = 1.0 / 40.0;        ///< cant as a slope
+  double rail_twist_centre_depth_m = 0.09453;  ///< h_r: twist centre below the rail top
+  /// Wheel profile coordinate of the flange back (S1002: +70 mm from the taping line).
+  double flange_back_from_taping_line_m = 0.070;
+  /// A second local minimum of the gap, at least 3 mm along the wheel from the lowest one, is
+  /// reported when its gap exceeds the lowest by at most this (m).
+  double second_branch_window_m = 50e-6;
+  /// The table stores a node's second minimum within this (m, at least the window above): a
+  /// cell's second branch must be known at its corners wherever it can come within the window.
+  double second_branch_table_window_m = 50e-6;
+};
+
+/// Wheelset pose relative to the undisplaced track (m, rad).
+struct WheelsetPose {
+  double lateral_m = 0.0;
+  double vertical_m = 0.0;
+  double roll_rad = 0.0;
+  double yaw_rad = 0.0;
+};
+
+/// One rail's pose at the wheel: displacement of its twist centre plus irregularity (m, rad).
+struct RailPose {
+  double lateral_m = 0.0;
+  double vertical_m = 0.0;
+  double roll_rad = 0.0;
+};
+
+/// Result for one wheel, absolute frame unless stated.
+struct ContactGeometry {
+  /// Minimum vertical distance wheel - rail (m); negative means interpenetration, +inf that
+  /// no rail lies under the wheel (derailed).
+  double vertical_gap_m = 0.0;
+  Eigen::Vector3d wheel_point_m = Eigen::Vector3d::Zero();  ///< contact point on the wheel
+  Eigen::Vector3d rail_point_m = Eigen::Vector3d::Zero();   ///< contact point on the rail
+  /// Point relative to the wheelset centre (m), for moments on the wheelset.
+  Eigen::Vector3d from_wheelset_centre_m = Eigen::Vector3d::Zero();
+  /// Point relative to the rail's twist centre (m), for the rail torsion moment.
+  Eigen::Vector3d from_rail_twist_centre_m = Eigen::Vector3d::Zero();
+  double wheel_profile_y_m = 0.0;  ///< lateral coordinate on the wheel profile
+  double rail_profile_y_m = 0.0;   ///< lateral coordinate on the (un-canted) rail profile
+  double rolling_radius_m = 0.0;
+  /// Angle of the contact plane to the horizontal (rad), positive when the normal on the wheel
+  /// points toward the track centre (tread cone, flange): the wheel's normal is
+  /// (0, -s sin a, cos a) with s = +1 left, -1 right.
+  double contact_angle_rad = 0.0;
+  double wheel_profile_slope = 0.0;                   ///< dz/dy of the wheel profile at the contact
+  double wheel_lateral_curvature_per_m = 0.0;         ///< profile curvature, convex positive
+  double rail_lateral_curvature_per_m = 0.0;          ///< profile curvature, convex positive
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< unit normal, from rail into wheel
+  bool from_table = false;                            ///< true when the fast path answered
+};
+
+/// The lowest minimum of the gap along the wheel and, when there is one within the pair's
+/// second_branch_window_m, the next lowest local minimum at least 3 mm away from it.
+struct ContactBranches {
+  std::array<ContactGeometry, 2> branch;  ///< [0] the lower gap
+  int count = 0;                          ///< 0 (no rail under the wheel), 1 or 2
+};
+
+/// Rigid contact of a whole wheelset on undisplaced rails: roll and vertical position such that
+/// both wheels touch (the classic contact-geometry pre-processing, used by the analysis tool).
+struct RigidWheelsetContact {
+  double lateral_m = 0.0;
+  double roll_rad = 0.0;
+  double vertical_m = 0.0;
+  ContactGeometry left, right;
+  double rollingRadiusDifference() const { return left.rolling_radius_m - right.rolling_radius_m; }
+};
+
+/// The contact-table cache: $VTD_CACHE_DIR if set (empty: no cache), else
+/// $XDG_CACHE_HOME/vehicle_track_dynamics, else $HOME/.cache/vehicle_track_dynamics.
+std::string defaultTableCacheDirectory();
+
+/// Geometry of one wheel/rail profile pair on a track. Immutable after construction.
+class WheelRailGeometry {
+ public:
+  WheelRailGeometry(Profile wheel, Profile rail, const WheelRailPairSettings& settings);
+
+  const WheelRailPairSettings& settings() const { return settings_; }
+  const Profile& wheelProfile() const { return wheel_; }
+  const Profile& railProfile() const { return rail_; }
+
+  /// Lateral position of the wheel's taping line from the wheelset centre (m).
+  double tapingLineOffset() const { return taping_line_offset_m_; }
+  /// Lateral position of the left rail's twist centre (m); the right one is at minus this.
+  double railTwistCentreOffset() const { return twist_centre_y_m_; }
+  /// Height of the rail's twist centre in the track frame (m).
+  double railTwistCentreHeight() const { return twist_centre_z_m_; }
+
+  /// Online search (the reference): the minimum over the contact locus.
+  ContactGeometry solve(WheelSide side, const WheelsetPose& wheelset, const RailPose& rail) const;
+
+  /// The online search for both branches (see ContactBranches); branch[0] is solve()'s answer.
+  ContactBranches solveBranches(WheelSide side, const WheelsetPose& wheelset,
+                                const RailPose& rail) const;
+
+  /// Fast path: a table over relative lateral displacement and roll, built by tabulate();
+  /// falls back to solve() where a branch's minimum leaves the bracket that its table corners
+  /// give. Yaw enters through the contact locus lead only (first order).
+  ContactGeometry lookup(WheelSide side, const WheelsetPose& wheelset, const RailPose& rail) const;
+  /// Both branches by the fast path; branch[0] is lookup()'s answer.
+  ContactBranches lookupBranches(WheelSide side, const WheelsetPose& wheelset,
+                                 const RailPose& rail) const;
+
+  /// Builds the table for lookup(): lateral range +/- lateral_range_m with step lateral_step_m,
+  /// roll range +/- roll_range_rad with step roll_step_rad.
+  static constexpr double kTableLateralRangeM = 0.020, kTableLateralStepM = 1e-4;
+  static constexpr double kTableRollRangeRad = 0.008, kTableRollStepRad = 1.25e-4;
+  void tabulate(double lateral_range_m = kTableLateralRangeM,
+                double lateral_step_m = kTableLateralStepM,
+                double roll_range_rad = kTableRollRangeRad,
+                double roll_step_rad = kTableRollStepRad);
+  bool tabulated() const { return table_ != nullptr; }
+
+  /// Where tabulateCached() took its table from.
+  enum class TableSource { kBuilt, kCache };
+  /// tabulate() with its default ranges, through a cache in `directory`: the table is read from
+  /// contact_table_<key>.bin there when one for these inputs exists and checks out (the key
+  /// hashes the profiles' points, the pair settings, the ranges and this build of the search),
+  /// and is written there after it is built otherwise. An empty or unusable directory only
+  /// costs the build; the table is the same either way.
+  TableSource tabulateCached(const std::string& directory);
+
+  /// Both wheels in contact on undisplaced rails at lateral displacement y and yaw.
+  RigidWheelsetContact solveRigid(double lateral_m, double yaw_rad = 0.0) const;
+
+  /// Equivalent conicity by EN 15302: the kinematic (Klingel) motion
+  /// y'' = -dr(y) / (2 r0 e0) integrated along the track for amplitude A, its wavelength L, and
+  /// gamma_e = r0 e0 (2 pi / L)^2, with e0 half the distance of the centred contact points.
+  double equivalentConicity(double amplitude_m) const;
+
+  // For the contact model, which has the wheelset's trig already and passes it in.
+  /// cos and sin of a wheelset pose's roll and yaw.
+  struct PoseTrig {
+    double cos_roll, sin_roll, cos_yaw, sin_yaw;
+    static PoseTrig of(const WheelsetPose& pose);
+  };
+  /// lookupBranches() with the trig of `wheelset` given (the unmirrored pose's, for either side).
+  ContactBranches lookupBranches(WheelSide side, const WheelsetPose& wheelset, const RailPose& rail,
+                                 const PoseTrig& trig) const;
+
+ private:
+  struct Table;
+  /// solveBranches() with the second branch's window given; a negative one finds none.
+  ContactBranches solveBranches(WheelSide side, const WheelsetPose& wheelset, const RailPose& rail,
+                                double window) const;
+  ContactBranches solveLeftBranches(const WheelsetPose& wheelset, const RailPose& rail,
+                                    double window) const;
+  struct Axle;  // axle direction and wheelset centre of one pose
+  /// The geometry at wheel coordinate u, written into `result` (every field; no temporary);
+  /// `wheel_at_u`, if given, is the wheel's sample at u.
+  void evaluateLeft(double u, const Axle& axle, const RailPose& rail,
+                    const ProfileSample* wheel_at_u, ContactGeometry& result) const;
+  // The helpers of the search below are inline (defined in contact_geometry.cpp, the only user):
+  // called hundreds of times per wheel, they would otherwise be calls through the PLT.
+  /// The contact locus point at u, and its radial direction, from the wheel's sample at u.
+  inline Eigen::Vector3d locusPoint(double u, const Axle& axle, const ProfileSample& wheel_sample,
+                                    Eigen::Vector3d& radial) const;
+  /// The locus point's lateral and vertical coordinates alone (all a gap needs).
+  inline void locusPointYZ(double u, const Axle& axle, const ProfileSample& wheel_sample, double& y,
+                           double& z) const;
+  inline double gapAt(double u, const Axle& axle, const RailPose& rail) const;
+  inline double gapAt(double u, const Axle& axle, const RailPose& rail,
+                      const ProfileSample& wheel_at_u) const;
+  /// Newton's step toward a minimum of the gap from u (m), NaN where the rail is missing or the
+  /// gap is not convex at u; `wheel` is the wheel's sample at u.
+  double newtonStep(double u, const Axle& axle, const RailPose& rail,
+                    const ProfileSample& wheel) const;
+  /// Newton refinement of the contact coordinate from a close start (two steps); `wheel_at_u`,
+  /// if given, is the wheel's sample at the start.
+  double newtonRefine(double u, const Axle& axle, const RailPose& rail,
+                      const ProfileSample* wheel_at_u = nullptr) const;
+  /// Newton iterated from `start` to a minimum of the gap strictly inside [lo, hi], into u;
+  /// false when it does not converge there (then refine() searches the bracket).
+  bool newtonMinimum(double start, double lo, double hi, const Axle& axle, const RailPose& rail,
+                     double& u) const;
+  /// Minimum of the gap over [lo, hi] to `tolerance` (Brent: parabolic and golden-section steps).
+  double refine(double lo, double hi, double tolerance, const Axle& axle,
+                const RailPose& rail) const;
+  /// Lowest gap over [from, to]: samples at most `step` apart, then refine() around the lowest.
+  double scanRefine(double from, double to, double step, const Axle& axle,
+                    const RailPose& rail) const;
+  /// Canted-profile coordinate s of the rail under absolute Y; false off the rail.
+  inline bool railCoordinateAt(double y_abs, const Axle& axle, const RailPose& rail,
+                               double& s) const;
+  /// Rail height under absolute Y (-inf off the rail); the rail's roll trig comes from `axle`.
+  inline double railHeightAt(double y_abs, const Axle& axle, const RailPose& rail) const;
+  /// The same with the canted-profile coordinate s and the rail profile's sample there (both
+  /// left unchanged off the rail).
+  inline double railHeightAt(double y_abs, const Axle& axle, const RailPose& rail, double& s_out,
+                             ProfileSample& head_out) const;
+
+  WheelRailPairSettings settings_;
+  Profile wheel_;
+  Profile rail_;
+  double taping_line_offset_m_ = 0.0;
+  double twist_centre_y_m_ = 0.0;
+  double twist_centre_z_m_ = 0.0;
+  double cant_cos_ = 1.0, cant_sin_ = 0.0;  // of the rail cant atan(inclination)
+  // Canted rail profile relative to the twist centre: s toward the gauge side, h up.
+  std::unique_ptr<Profile> canted_rail_;
+  double wheel_search_from_m_ = 0.0, wheel_search_to_m_ = 0.0;
+  std::shared_ptr<const Table> table_;
+};
+
+}  // namespace vtd

@@ -1,0 +1,381 @@
+#include "vehicle_track_dynamics/core/coupling/simulation.hpp"
+
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <sstream>
+
+#include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/contact/profile.hpp"
+#include "vehicle_track_dynamics/core/track/track_parameters.hpp"
+#include "vehicle_track_dynamics/core/vehicle/vehicle_parameters.hpp"
+
+namespace vtd {
+namespace {
+
+WheelRailGeometry tabulatedGeometry(const Scenario& scenario, const VehicleModel& vehicle,
+                                    const TrackModel& track) {
+  WheelRailGeometry geometry(Profile::load(scenario.wheel_profile_file, ProfileKind::kWheel),
+                             Profile::load(scenario.rail_profile_file, ProfileKind::kRail),
+                             wheelRailPairSettings(vehicle.parameters(), track.parameters()));
+  geometry.tabulateCached(defaultTableCacheDirectory());
+  return geometry;
+}
+
+/// Names of the force channels, for the iteration's error message.
+const char* const* channelNames() {
+  static const std::array<std::string, kForceChannels> names = [] {
+    std::array<std::string, kForceChannels> all;
+    for (int c = 0; c < kForceChannels; ++c) all[c] = channelName(c);
+    return all;
+  }();
+  static const std::array<const char*, kForceChannels> pointers = [] {
+    std::array<const char*, kForceChannels> all;
+    for (int c = 0; c < kForceChannels; ++c) all[c] = names[c].c_str();
+    return all;
+  }();
+  return pointers.data();
+}
+
+}  // namespace
+
+std::string channelName(int channel) {
+  const int wheel = channel / 2;
+  return std::string(channel % 2 == 0 ? "Q_" : "P_") + std::to_string(wheel / 2 + 1) +
+         (wheel % 2 == 0 ? "L" : "R") + "_N";
+}
+
+ScenarioModels::ScenarioModels(const Scenario& scenario)
+    : vehicle(loadVehicleParameters(scenario.vehicle_file)),
+      track(loadTrackParameters(scenario.track_file)),
+      geometry(tabulatedGeometry(scenario, vehicle, track)),
+      irregularity(buildIrregularity(scenario)) {}
+
+Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario)
+    : models_(models),
+      scenario_(scenario),
+      zhai_(scenario.dt_s),
+      newmark_(scenario.dt_s),
+      newmark_vehicle_(models.vehicle, scenario.dt_s),
+      newmark_track_(models.track, scenario.dt_s),
+      iteration_(scenario.solver.coupling),
+      contact_(models.vehicle, models.track, models.geometry,
+               wheelRailContactSettings(models.track.parameters())),
+      stable_creep_damping_rate_per_s_(
+          scenario.solver.integrator == IntegratorKind::kZhai && scenario.solver.stability_check
+              ? ZhaiIntegrator::stableDampingRate(models.track.highestNaturalFrequencyRadPerS(),
+                                                  scenario.dt_s)
+              : std::numeric_limits<double>::infinity()),
+      team_(std::make_unique<WorkerTeam>(scenario.solver.threads)) {
+  validate(scenario.solver.predictor);
+  const VehicleModel& vehicle = models_.vehicle;
+  const TrackModel& track = models_.track;
+  SimulationState& state = initial_state_;
+  state.vehicle = vehicle.equilibriumState();
+  // Track coordinate 0 is where the leading wheelset starts, so that an irregularity starting
+  // at x >= 0 lies ahead of every wheel at t = 0.
+  state.vehicle_centre_x_m = -vehicle.wheelsetOffsets()[0];
+  state.track = track.restState(state.vehicle_centre_x_m);
+  state.track_force.setZero(track_dof::kPerMode, track.modes());
+  state.wheel_shapes.setZero(vehicle_dof::kWheelsets, track.modes());
+  state.vehicle_predictor = {state.vehicle.x, state.vehicle.v, VehicleVector::Zero()};
+  state.track_predictor = {state.track.x, state.track.v,
+                           TrackBlock::Zero(track_dof::kPerMode, track.modes())};
+  state.predictor = ForcePredictorBank<kForceChannels>(scenario_.solver.predictor);
+  state.rail_workspace = newmark_track_.railResponseWorkspace();
+
+  // Static rail deflection under the static wheel loads, then the contact reference there, on
+  // the ideal track: the reference is the nominal state, not the irregular one.
+  std::array<double, vehicle_dof::kWheelsets> positions;
+  for (int w = 0; w < vehicle_dof::kWheelsets; ++w) positions[w] = wheelsetX(state, w);
+  track.modeShapes(state.track, positions.data(), vehicle_dof::kWheelsets, state.wheel_shapes);
+  for (int w = 0; w < vehicle_dof::kWheelsets; ++w) {
+    const auto& load = vehicle.staticWheelLoads()[w];
+    track.addLoad({RailSide::kLeft, positions[w], 0.0, -load.left_n, 0.0},
+                  state.wheel_shapes.row(w), state.track_force);
+    track.addLoad({RailSide::kRight, positions[w], 0.0, -load.right_n, 0.0},
+                  state.wheel_shapes.row(w), state.track_force);
+  }
+  track.solveStatic(state.track_force, state.track);
+  contact_.setReference(state.vehicle, state.track, state.wheel_shapes, IrregularitySet{});
+
+  // Start in pure rolling: the wheelsets spin at V over the centred rolling radius.
+  const double centred_radius = models_.geometry.solve(WheelSide::kLeft, {}, {}).rolling_radius_m;
+  for (int w = 0; w < vehicle_dof::kWheelsets; ++w) {
+    const int body = vehicle_dof::wheelsetBody(w);
+    state.vehicle.v(vehicle_dof::index(body, vehicle_dof::kPitch)) =
+        scenario_.speed_mps / centred_radius -
+        scenario_.speed_mps / vehicle.parameters().nominal_wheel_radius_m;
+    state.vehicle.x(vehicle_dof::index(body, vehicle_dof::kLateral)) =
+        scenario_.initial_wheelset_lateral_m;
+  }
+  models_.irregularity.atWheels(positions.data(), vehicle_dof::kWheelsets, scenario_.speed_mps,
+                                state.irregularity.data());
+  evaluateContacts(state);
+  state.applied = state.contacts;
+  state.converged = channelsOf(state.contacts);
+  state.start = state.converged;
+  // Predictor Step 1: the first prediction is the force of the start (the last value).
+  state.predictor.updateAll(state.converged);
+  contact_.assembleForces(state.contacts, state.vehicle_centre_x_m, state.vehicle_force,
+                          state.rail_loads);
+  vehicle.addGyroscopicForces(state.vehicle.v, scenario_.speed_mps, state.vehicle_force);
+  state.track_force.setZero();
+  for (int i = 0; i < kWheels; ++i) {
+    track.addLoad(state.rail_loads[i], state.wheel_shapes.row(i / 2), state.track_force);
+  }
+  zhai_.initialize(vehicle, state.vehicle, state.vehicle_force);
+  zhai_.initialize(track, state.track, state.track_force);
+  state.evaluations = 1;
+  checkFinite(state);
+  checkCreepStability(state);
+}
+
+ForceChannels Simulation::channelsOf(const WheelContactSet& contacts) {
+  ForceChannels channels;
+  for (int i = 0; i < kWheels; ++i) {
+    channels[lateralChannel(i)] = contacts[i].lateral_force_n();
+    channels[verticalChannel(i)] = contacts[i].vertical_force_n();
+  }
+  return channels;
+}
+
+RailSectionMotion Simulation::railAtWheel(const SimulationState& state, int wheel) const {
+  return models_.track.railMotion(state.track, static_cast<RailSide>(wheel % 2),
+                                  state.wheel_shapes.row(wheel / 2));
+}
+
+void Simulation::advanceKinematics(SimulationState& state) const {
+  const double next_centre = state.vehicle_centre_x_m + scenario_.speed_mps * scenario_.dt_s;
+  // The window moves before the step (it reprojects x, v, a and a_prev of t_{n-1}), so that
+  // Newmark's predictors, formed next, are already in the new window's basis.
+  models_.track.followVehicle(state.track, next_centre);
+  if (scenario_.solver.integrator == IntegratorKind::kZhai) {
+    zhai_.advanceKinematics(state.vehicle);
+    zhai_.advanceKinematics(state.track);
+  } else {
+    newmark_.advanceKinematics(state.vehicle, state.vehicle_predictor);
+    newmark_.advanceKinematics(state.track, state.track_predictor);
+    newmark_vehicle_.respondToPredictor(state.vehicle_predictor);
+    newmark_track_.respondToPredictor(state.track_predictor);
+  }
+  state.vehicle_centre_x_m = next_centre;
+  std::array<double, vehicle_dof::kWheelsets> positions;
+  for (int w = 0; w < vehicle_dof::kWheelsets; ++w) positions[w] = wheelsetX(state, w);
+  models_.track.modeShapes(state.track, positions.data(), vehicle_dof::kWheelsets,
+                           state.wheel_shapes);
+  models_.irregularity.atWheels(positions.data(), vehicle_dof::kWheelsets, scenario_.speed_mps,
+                                state.irregularity.data());
+  if (scenario_.solver.integrator == IntegratorKind::kNewmark) {
+    newmark_track_.freeRailMotions(state.track_predictor, state.wheel_shapes,
+                                   state.free_rails.data());
+  }
+}
+
+void Simulation::evaluateContacts(SimulationState& state) const {
+  RailMotionSet rails;
+  contact_.railMotions(state.track, state.wheel_shapes, rails);
+  evaluateContactsAt(state, rails);
+}
+
+void Simulation::evaluateContactsAt(SimulationState& state, const RailMotionSet& rails) const {
+  if (team_->size() == 1) {
+    contact_.evaluateWheelsets(state.vehicle, rails, scenario_.speed_mps, state.irregularity,
+                               state.contacts, 0, 1);
+    return;
+  }
+  // The rails' motion is read on this thread, which has just written the state, so the members
+  // read only these 8 sections and not the track's modal arrays. A member's exception (a
+  // ModelError from the contact) is carried back to this thread.
+  struct Context {
+    const Simulation* simulation;
+    SimulationState* state;
+    const RailMotionSet& rails;
+    std::array<std::exception_ptr, vehicle_dof::kWheelsets> errors;
+  } context{this, &state, rails, {}};
+  team_->run(
+      [](void* opaque, int member) {
+        Context& c = *static_cast<Context*>(opaque);
+        const SimulationState& s = *c.state;
+        try {
+          c.simulation->contact_.evaluateWheelsets(
+              s.vehicle, c.rails, c.simulation->scenario_.speed_mps, s.irregularity,
+              c.state->contacts, member, c.simulation->team_->size());
+        } catch (...) {
+          c.errors[member] = std::current_exception();
+        }
+      },
+      &context);
+  for (const std::exception_ptr& error : context.errors) {
+    if (error) std::rethrow_exception(error);
+  }
+}
+
+void Simulation::applyForces(const WheelContactSet& wheels, SimulationState& state) const {
+  const VehicleModel& vehicle = models_.vehicle;
+  const TrackModel& track = models_.track;
+  contact_.assembleForces(wheels, state.vehicle_centre_x_m, state.vehicle_force, state.rail_loads);
+  vehicle.addGyroscopicForces(state.vehicle.v, scenario_.speed_mps, state.vehicle_force);
+  track.assembleWheelsetLoads(state.rail_loads.data(), vehicle_dof::kWheelsets, state.wheel_shapes,
+                              state.track_force);
+  if (scenario_.solver.integrator == IntegratorKind::kZhai) {
+    zhai_.completeStep(vehicle, state.vehicle, state.vehicle_force);
+    zhai_.completeStep(track, state.track, state.track_force);
+  } else {
+    newmark_.completeStep(newmark_vehicle_, state.vehicle, state.vehicle_predictor,
+                          state.vehicle_force);
+    newmark_.completeStep(newmark_track_, state.track, state.track_predictor, state.track_force);
+  }
+}
+
+void Simulation::respondAtContacts(const WheelContactSet& wheels, SimulationState& state,
+                                   RailMotionSet& rails) const {
+  contact_.assembleForces(wheels, state.vehicle_centre_x_m, state.vehicle_force, state.rail_loads);
+  models_.vehicle.addGyroscopicForces(state.vehicle.v, scenario_.speed_mps, state.vehicle_force);
+  newmark_vehicle_.respondAtWheelsets(state.vehicle_predictor, state.vehicle_force, state.vehicle);
+  newmark_track_.railResponse(state.wheel_shapes, state.rail_loads.data(), state.free_rails.data(),
+                              state.rail_workspace, rails.data());
+}
+
+void Simulation::step(SimulationState& state) const {
+  advanceKinematics(state);
+  if (scenario_.solver.method == CouplingMethod::kDirect) {
+    evaluateContacts(state);
+    applyForces(state.contacts, state);
+    state.converged = channelsOf(state.contacts);
+    state.start = state.converged;
+    state.evaluations = 1;
+    state.residual = Residual{};
+  } else {
+    // Step 4: Q and P start from the prediction or the last converged value; the other force
+    // components keep their last converged values (state.contacts of t_{n-1}).
+    if (scenario_.solver.method == CouplingMethod::kWlse) {
+      state.predictor.predictAll(state.start);
+    } else {
+      state.start = state.converged;
+    }
+    // Steps 5-9: solve the subsystems for the applied forces, correct them with the
+    // wheel-rail model at the new response.
+    // With Newmark the subsystems are affine in the forces within the step, so an iteration
+    // needs their response only where the contact reads it; the full state is solved once, for
+    // the corrected forces of the last evaluation. Zhai's x_n, v_n do not depend on F_n: there
+    // the state is the response to the last applied forces, as in the paper.
+    const bool newmark = scenario_.solver.integrator == IntegratorKind::kNewmark;
+    auto correct = [this, &state, newmark](const ForceChannels& forces) {
+      state.applied = state.contacts;
+      for (int i = 0; i < kWheels; ++i) {
+        state.applied[i].force_on_wheel_n.y() = forces[lateralChannel(i)];
+        state.applied[i].force_on_wheel_n.z() = forces[verticalChannel(i)];
+      }
+      if (newmark) {
+        RailMotionSet rails;
+        respondAtContacts(state.applied, state, rails);
+        evaluateContactsAt(state, rails);
+      } else {
+        applyForces(state.applied, state);
+        evaluateContacts(state);
+      }
+      return channelsOf(state.contacts);
+    };
+    const CouplingResult<kForceChannels> result =
+        iteration_.iterate(state.start, correct, state.vehicle.time_s, state.vehicle.step,
+                           channelNames(), &state.secants);
+    if (newmark) applyForces(state.contacts, state);
+    state.converged = result.forces;
+    state.evaluations = result.evaluations;
+    state.residual = result.residual;
+    if (scenario_.solver.method == CouplingMethod::kWlse) state.predictor.updateAll(result.forces);
+  }
+  state.total_evaluations += state.evaluations;
+  checkFinite(state);
+  checkCreepStability(state);
+}
+
+void Simulation::checkCreepStability(SimulationState& state) const {
+  int worst = 0;
+  for (int i = 1; i < kWheels; ++i) {
+    if (state.contacts[i].creep_damping_rate_per_s > state.contacts[worst].creep_damping_rate_per_s)
+      worst = i;
+  }
+  const double rate = state.contacts[worst].creep_damping_rate_per_s;
+  if (!(rate > stable_creep_damping_rate_per_s_)) {
+    state.creep_growth_log = 0.0;
+    return;
+  }
+  const double dt = scenario_.dt_s;
+  state.creep_growth_log += std::log(ZhaiIntegrator::spectralRadius(
+      models_.track.highestNaturalFrequencyRadPerS() * dt, rate * dt));
+  if (state.creep_growth_log <= std::log(kMaxCreepGrowth)) return;
+  std::ostringstream reason;
+  reason << "its creep damping rate c/m = " << rate << " 1/s is beyond the "
+         << stable_creep_damping_rate_per_s_ << " 1/s that dt_s = " << dt
+         << " s keeps stable (normal force " << state.contacts[worst].normal_force_n
+         << " N), long enough for a perturbation to grow " << kMaxCreepGrowth
+         << " times: a smaller dt_s, or dt_s: auto, is needed";
+  throw DivergenceError(state.vehicle.time_s, state.vehicle.step,
+                        "creep forces of wheel " + channelName(lateralChannel(worst)).substr(2, 2),
+                        reason.str());
+}
+
+void Simulation::checkFinite(const SimulationState& state) const {
+  // The track's accelerations depend on all its displacements and velocities, so their sum is
+  // a one-pass check of the whole track state.
+  const bool track_finite = std::isfinite(state.track.a.sum());
+  bool finite = state.vehicle.x.allFinite() && state.vehicle.v.allFinite() &&
+                state.vehicle.a.allFinite() && track_finite;
+  for (const WheelContact& wheel : state.contacts) {
+    finite = finite && std::isfinite(wheel.normal_force_n) && wheel.force_on_wheel_n.allFinite();
+  }
+  if (finite) return;
+  std::string quantity = track_finite ? "wheel-rail contact force" : "track accelerations";
+  for (int i = 0; i < kWheels && track_finite; ++i) {
+    if (!state.contacts[i].force_on_wheel_n.allFinite()) {
+      quantity = "wheel-rail force " + channelName(lateralChannel(i)).substr(2, 2);
+      break;
+    }
+  }
+  for (int i = 0; i < vehicle_dof::kCount; ++i) {
+    if (!std::isfinite(state.vehicle.x(i)) || !std::isfinite(state.vehicle.v(i)) ||
+        !std::isfinite(state.vehicle.a(i))) {
+      quantity = "vehicle " + vehicle_dof::name(i);
+      break;
+    }
+  }
+  throw DivergenceError(state.vehicle.time_s, state.vehicle.step, quantity);
+}
+
+const char* IterationHistogram::label(int bucket) {
+  static const char* const labels[kBuckets] = {"1", "2-4", "5-9", "10-19", ">=20"};
+  return labels[bucket];
+}
+
+int IterationHistogram::bucketOf(int evaluations) {
+  if (evaluations <= 1) return 0;
+  if (evaluations <= 4) return 1;
+  if (evaluations <= 9) return 2;
+  if (evaluations <= 19) return 3;
+  return 4;
+}
+
+void RunStatistics::add(const Simulation& simulation, const SimulationState& state) {
+  ++steps;
+  force_evaluations += state.evaluations;
+  histogram.add(state.evaluations);
+  if (simulation.distance(state) < simulation.scenario().statisticsStartM()) return;
+  constexpr int kWheel1Right = 1;
+  const double q = state.contacts[kWheel1Right].lateral_force_n();
+  const double p = state.contacts[kWheel1Right].vertical_force_n();
+  const int body = vehicle_dof::kCarBody;
+  const double ay = state.vehicle.a(vehicle_dof::index(body, vehicle_dof::kLateral));
+  const double az = state.vehicle.a(vehicle_dof::index(body, vehicle_dof::kVertical));
+  max_abs_q_1r_n = std::max(max_abs_q_1r_n, std::abs(q));
+  max_abs_p_1r_n = std::max(max_abs_p_1r_n, std::abs(p));
+  max_abs_car_body_lateral_acceleration_mps2 =
+      std::max(max_abs_car_body_lateral_acceleration_mps2, std::abs(ay));
+  max_abs_car_body_vertical_acceleration_mps2 =
+      std::max(max_abs_car_body_vertical_acceleration_mps2, std::abs(az));
+  ++samples_after_lead_in;
+  mean_p_1r_n += (p - mean_p_1r_n) / static_cast<double>(samples_after_lead_in);
+}
+
+}  // namespace vtd
