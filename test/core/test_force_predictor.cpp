@@ -396,24 +396,28 @@ TEST(ForcePredictor, RejectsBadSettingsAndForces) {
   auto message = [](const PredictorSettings& settings) {
     try {
       ForcePredictor predictor(settings);
-    } catch (const ModelError& error) {
+    } catch (const ConfigError& error) {
       return std::string(error.what());
     }
     return std::string("no exception");
   };
   PredictorSettings settings;
   settings.order = 0;
-  EXPECT_EQ(message(settings), "force predictor: order = 0 is outside [1, 8]");
+  EXPECT_EQ(message(settings),
+            "1 configuration error\n  - force predictor: order = 0 is outside [1, 8]");
   settings.order = 9;
   settings.forgetting_factor = 1.5;
   EXPECT_EQ(message(settings),
-            "force predictor: order = 9 is outside [1, 8]; forgetting_factor = 1.5 is outside "
-            "(0, 1]");
+            "2 configuration errors\n  - force predictor: order = 9 is outside [1, 8]\n"
+            "  - force predictor: forgetting_factor = 1.5 is outside (0, 1]");
   settings = PredictorSettings{};
   settings.forgetting_factor = 0.0;
-  EXPECT_EQ(message(settings), "force predictor: forgetting_factor = 0 is outside (0, 1]");
+  EXPECT_EQ(message(settings),
+            "1 configuration error\n  - force predictor: forgetting_factor = 0 is outside (0, 1]");
   settings.forgetting_factor = std::nan("");
-  EXPECT_EQ(message(settings), "force predictor: forgetting_factor = nan is outside (0, 1]");
+  EXPECT_EQ(
+      message(settings),
+      "1 configuration error\n  - force predictor: forgetting_factor = nan is outside (0, 1]");
   settings = PredictorSettings{};
   settings.forgetting_factor = 1.0;  // no forgetting is valid
   EXPECT_EQ(message(settings), "no exception");

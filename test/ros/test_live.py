@@ -148,7 +148,13 @@ class LiveNodeTest(unittest.TestCase):
         count = len(self.clock.snapshot())
         self.assertTrue(call["reset"]().success)
         self.assertTrue(self.clock.wait(count + 5))
+        # Clock messages published before the reset took effect may still arrive first (more of
+        # them on a loaded machine), so wait for the first one after it, up to a deadline.
+        deadline = time.time() + 10.0
         after = [clock_s(m) for _, m in self.clock.snapshot()[count:]]
+        while min(after) >= 0.05 and time.time() < deadline:
+            time.sleep(0.05)
+            after = [clock_s(m) for _, m in self.clock.snapshot()[count:]]
         self.assertLess(min(after), 0.05, "time did not return to zero: %s" % after[:5])
         self.assertLess(min(after), resumed_to)
 

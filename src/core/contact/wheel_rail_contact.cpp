@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <sstream>
 #include <type_traits>
 
 #include "vehicle_track_dynamics/core/contact/hertz_normal_force.hpp"
@@ -292,17 +294,29 @@ void WheelRailContactModel::setReference(const VehicleState& vehicle, const Trac
       // steps once past the root and then falls monotonically onto it.
       const double extra_gap = branches.branch[1].vertical_gap_m - g.vertical_gap_m;
       const double c1 = cos_angle, c2 = branches.branch[1].normal.z();
-      for (int iteration = 0; iteration < 50; ++iteration) {
+      constexpr int kMaxIterations = 50;
+      constexpr double kStepTolerance_m = 1e-15;
+      double change = std::numeric_limits<double>::infinity();
+      double residual = change;
+      for (int iteration = 0; iteration < kMaxIterations && !(std::abs(change) < kStepTolerance_m);
+           ++iteration) {
         const double n1 = hertzNormalForce(penetration * c1, hertz_constant_);
         const double n2 = hertzNormalForce((penetration - extra_gap) * c2, hertz_constant_);
-        const double residual =
-            (1.0 - second_weight) * n1 * c1 + second_weight * n2 * c2 - static_load;
+        residual = (1.0 - second_weight) * n1 * c1 + second_weight * n2 * c2 - static_load;
         const double slope =
             (1.0 - second_weight) * 1.5 * n1 / penetration * c1 +
             (n2 > 0.0 ? second_weight * 1.5 * n2 / (penetration - extra_gap) * c2 : 0.0);
-        const double change = residual / slope;
+        change = residual / slope;
         penetration -= change;
-        if (std::abs(change) < 1e-15) break;
+      }
+      if (!(std::abs(change) < kStepTolerance_m) || !std::isfinite(penetration)) {
+        std::ostringstream message;
+        message << "the static penetration of wheel " << wheel / 2 + 1
+                << (side == WheelSide::kLeft ? "L" : "R") << " under its two blended patches ("
+                << static_load << " N) did not converge in " << kMaxIterations
+                << " Newton steps: last step " << change << " m, load residual " << residual
+                << " N";
+        throw ModelError(message.str());
       }
     }
     static_penetration_m_[wheel] = penetration;

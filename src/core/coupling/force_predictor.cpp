@@ -45,15 +45,20 @@ constexpr int packedIndex(int row, int column) { return row * (row + 1) / 2 + co
 }  // namespace
 
 void validate(const PredictorSettings& settings) {
-  std::ostringstream message;
+  ErrorCollector errors;
   if (settings.order < 1 || settings.order > kMaxPredictorOrder) {
-    message << "; order = " << settings.order << " is outside [1, " << kMaxPredictorOrder << "]";
+    std::ostringstream problem;
+    problem << "force predictor: order = " << settings.order << " is outside [1, "
+            << kMaxPredictorOrder << "]";
+    errors.add(problem.str());
   }
   if (!(settings.forgetting_factor > 0.0 && settings.forgetting_factor <= 1.0)) {
-    message << "; forgetting_factor = " << settings.forgetting_factor << " is outside (0, 1]";
+    std::ostringstream problem;
+    problem << "force predictor: forgetting_factor = " << settings.forgetting_factor
+            << " is outside (0, 1]";
+    errors.add(problem.str());
   }
-  const std::string problems = message.str();
-  if (!problems.empty()) throw ModelError("force predictor: " + problems.substr(2));
+  errors.throwIfAny();
 }
 
 ForcePredictor::ForcePredictor(const PredictorSettings& settings)

@@ -37,6 +37,14 @@ const char* const* channelNames() {
   return pointers.data();
 }
 
+IntegrationScheme integrationScheme(const Scenario& scenario, const ScenarioModels& models) {
+  if (scenario.solver.integrator == IntegratorKind::kNewmark) {
+    return IntegrationScheme(std::in_place_type<NewmarkScheme>, models.vehicle, models.track,
+                             scenario.dt_s);
+  }
+  return IntegrationScheme(std::in_place_type<ZhaiScheme>, scenario.dt_s);
+}
+
 }  // namespace
 
 std::string channelName(int channel) {
@@ -54,10 +62,7 @@ ScenarioModels::ScenarioModels(const Scenario& scenario)
 Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario)
     : models_(models),
       scenario_(scenario),
-      zhai_(scenario.dt_s),
-      newmark_(scenario.dt_s),
-      newmark_vehicle_(models.vehicle, scenario.dt_s),
-      newmark_track_(models.track, scenario.dt_s),
+      scheme_(integrationScheme(scenario, models)),
       iteration_(scenario.solver.coupling),
       contact_(models.vehicle, models.track, models.geometry,
                wheelRailContactSettings(models.track.parameters())),
@@ -82,7 +87,9 @@ Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario)
   state.track_predictor = {state.track.x, state.track.v,
                            TrackBlock::Zero(track_dof::kPerMode, track.modes())};
   state.predictor = ForcePredictorBank<kForceChannels>(scenario_.solver.predictor);
-  state.rail_workspace = newmark_track_.railResponseWorkspace();
+  if (const auto* newmark = std::get_if<NewmarkScheme>(&scheme_)) {
+    state.rail_workspace = newmark->track.railResponseWorkspace();
+  }
 
   // Static rail deflection under the static wheel loads, then the contact reference there, on
   // the ideal track: the reference is the nominal state, not the irregular one.
@@ -117,15 +124,13 @@ Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario)
   state.start = state.converged;
   // Predictor Step 1: the first prediction is the force of the start (the last value).
   state.predictor.updateAll(state.converged);
-  contact_.assembleForces(state.contacts, state.vehicle_centre_x_m, state.vehicle_force,
-                          state.rail_loads);
-  vehicle.addGyroscopicForces(state.vehicle.v, scenario_.speed_mps, state.vehicle_force);
-  state.track_force.setZero();
-  for (int i = 0; i < kWheels; ++i) {
-    track.addLoad(state.rail_loads[i], state.wheel_shapes.row(i / 2), state.track_force);
-  }
-  zhai_.initialize(vehicle, state.vehicle, state.vehicle_force);
-  zhai_.initialize(track, state.track, state.track_force);
+  assembleForces(state.contacts, state);
+  std::visit(
+      [&](const auto& scheme) {
+        scheme.integrator.initialize(vehicle, state.vehicle, state.vehicle_force);
+        scheme.integrator.initialize(track, state.track, state.track_force);
+      },
+      scheme_);
   state.evaluations = 1;
   checkFinite(state);
   checkCreepStability(state);
@@ -150,14 +155,15 @@ void Simulation::advanceKinematics(SimulationState& state) const {
   // The window moves before the step (it reprojects x, v, a and a_prev of t_{n-1}), so that
   // Newmark's predictors, formed next, are already in the new window's basis.
   models_.track.followVehicle(state.track, next_centre);
-  if (scenario_.solver.integrator == IntegratorKind::kZhai) {
-    zhai_.advanceKinematics(state.vehicle);
-    zhai_.advanceKinematics(state.track);
+  const auto* newmark = std::get_if<NewmarkScheme>(&scheme_);
+  if (const auto* zhai = std::get_if<ZhaiScheme>(&scheme_)) {
+    zhai->integrator.advanceKinematics(state.vehicle);
+    zhai->integrator.advanceKinematics(state.track);
   } else {
-    newmark_.advanceKinematics(state.vehicle, state.vehicle_predictor);
-    newmark_.advanceKinematics(state.track, state.track_predictor);
-    newmark_vehicle_.respondToPredictor(state.vehicle_predictor);
-    newmark_track_.respondToPredictor(state.track_predictor);
+    newmark->integrator.advanceKinematics(state.vehicle, state.vehicle_predictor);
+    newmark->integrator.advanceKinematics(state.track, state.track_predictor);
+    newmark->vehicle.respondToPredictor(state.vehicle_predictor);
+    newmark->track.respondToPredictor(state.track_predictor);
   }
   state.vehicle_centre_x_m = next_centre;
   std::array<double, vehicle_dof::kWheelsets> positions;
@@ -166,8 +172,8 @@ void Simulation::advanceKinematics(SimulationState& state) const {
                            state.wheel_shapes);
   models_.irregularity.atWheels(positions.data(), vehicle_dof::kWheelsets, scenario_.speed_mps,
                                 state.irregularity.data());
-  if (scenario_.solver.integrator == IntegratorKind::kNewmark) {
-    newmark_track_.freeRailMotions(state.track_predictor, state.wheel_shapes,
+  if (newmark != nullptr) {
+    newmark->track.freeRailMotions(state.track_predictor, state.wheel_shapes,
                                    state.free_rails.data());
   }
 }
@@ -211,30 +217,40 @@ void Simulation::evaluateContactsAt(SimulationState& state, const RailMotionSet&
   }
 }
 
-void Simulation::applyForces(const WheelContactSet& wheels, SimulationState& state) const {
-  const VehicleModel& vehicle = models_.vehicle;
-  const TrackModel& track = models_.track;
-  contact_.assembleForces(wheels, state.vehicle_centre_x_m, state.vehicle_force, state.rail_loads);
-  vehicle.addGyroscopicForces(state.vehicle.v, scenario_.speed_mps, state.vehicle_force);
-  track.assembleWheelsetLoads(state.rail_loads.data(), vehicle_dof::kWheelsets, state.wheel_shapes,
-                              state.track_force);
-  if (scenario_.solver.integrator == IntegratorKind::kZhai) {
-    zhai_.completeStep(vehicle, state.vehicle, state.vehicle_force);
-    zhai_.completeStep(track, state.track, state.track_force);
-  } else {
-    newmark_.completeStep(newmark_vehicle_, state.vehicle, state.vehicle_predictor,
-                          state.vehicle_force);
-    newmark_.completeStep(newmark_track_, state.track, state.track_predictor, state.track_force);
-  }
-}
-
-void Simulation::respondAtContacts(const WheelContactSet& wheels, SimulationState& state,
-                                   RailMotionSet& rails) const {
+void Simulation::assembleForces(const WheelContactSet& wheels, SimulationState& state,
+                                bool track_force) const {
   contact_.assembleForces(wheels, state.vehicle_centre_x_m, state.vehicle_force, state.rail_loads);
   models_.vehicle.addGyroscopicForces(state.vehicle.v, scenario_.speed_mps, state.vehicle_force);
-  newmark_vehicle_.respondAtWheelsets(state.vehicle_predictor, state.vehicle_force, state.vehicle);
-  newmark_track_.railResponse(state.wheel_shapes, state.rail_loads.data(), state.free_rails.data(),
-                              state.rail_workspace, rails.data());
+  if (!track_force) return;
+  models_.track.assembleWheelsetLoads(state.rail_loads.data(), vehicle_dof::kWheelsets,
+                                      state.wheel_shapes, state.track_force);
+}
+
+void Simulation::applyForces(const WheelContactSet& wheels, SimulationState& state) const {
+  assembleForces(wheels, state);
+  const VehicleModel& vehicle = models_.vehicle;
+  const TrackModel& track = models_.track;
+  std::visit(Overloaded{
+                 [&](const ZhaiScheme& zhai) {
+                   zhai.integrator.completeStep(vehicle, state.vehicle, state.vehicle_force);
+                   zhai.integrator.completeStep(track, state.track, state.track_force);
+                 },
+                 [&](const NewmarkScheme& newmark) {
+                   newmark.integrator.completeStep(newmark.vehicle, state.vehicle,
+                                                   state.vehicle_predictor, state.vehicle_force);
+                   newmark.integrator.completeStep(newmark.track, state.track,
+                                                   state.track_predictor, state.track_force);
+                 },
+             },
+             scheme_);
+}
+
+void Simulation::respondAtContacts(const NewmarkScheme& newmark, const WheelContactSet& wheels,
+                                   SimulationState& state, RailMotionSet& rails) const {
+  assembleForces(wheels, state, false);  // the rail response takes the rail loads themselves
+  newmark.vehicle.respondAtWheelsets(state.vehicle_predictor, state.vehicle_force, state.vehicle);
+  newmark.track.railResponse(state.wheel_shapes, state.rail_loads.data(), state.free_rails.data(),
+                             state.rail_workspace, rails.data());
 }
 
 void Simulation::step(SimulationState& state) const {
@@ -260,16 +276,16 @@ void Simulation::step(SimulationState& state) const {
     // needs their response only where the contact reads it; the full state is solved once, for
     // the corrected forces of the last evaluation. Zhai's x_n, v_n do not depend on F_n: there
     // the state is the response to the last applied forces, as in the paper.
-    const bool newmark = scenario_.solver.integrator == IntegratorKind::kNewmark;
+    const NewmarkScheme* newmark = std::get_if<NewmarkScheme>(&scheme_);
     auto correct = [this, &state, newmark](const ForceChannels& forces) {
       state.applied = state.contacts;
       for (int i = 0; i < kWheels; ++i) {
         state.applied[i].force_on_wheel_n.y() = forces[lateralChannel(i)];
         state.applied[i].force_on_wheel_n.z() = forces[verticalChannel(i)];
       }
-      if (newmark) {
+      if (newmark != nullptr) {
         RailMotionSet rails;
-        respondAtContacts(state.applied, state, rails);
+        respondAtContacts(*newmark, state.applied, state, rails);
         evaluateContactsAt(state, rails);
       } else {
         applyForces(state.applied, state);
@@ -280,7 +296,7 @@ void Simulation::step(SimulationState& state) const {
     const CouplingResult<kForceChannels> result =
         iteration_.iterate(state.start, correct, state.vehicle.time_s, state.vehicle.step,
                            channelNames(), &state.secants);
-    if (newmark) applyForces(state.contacts, state);
+    if (newmark != nullptr) applyForces(state.contacts, state);
     state.converged = result.forces;
     state.evaluations = result.evaluations;
     state.residual = result.residual;

@@ -75,7 +75,8 @@ class WheelRailContactModel {
   const WheelRailGeometry& geometry() const { return geometry_; }
 
   /// Fixes the reference of the normal compression (Eq. 23's Delta Z(0)): in the given state
-  /// each wheel carries its static load. Call with the initial (equilibrium) state.
+  /// each wheel carries its static load. Call with the initial (equilibrium) state. Throws
+  /// ModelError when the penetration of two blended patches does not converge.
   void setReference(const VehicleState& vehicle, const TrackState& track,
                     const ModeShapes& wheel_shapes, const IrregularitySet& irregularity);
 

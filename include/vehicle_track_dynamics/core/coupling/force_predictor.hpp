@@ -54,14 +54,14 @@ struct PredictorSettings {
   bool robust_weights = true;
 };
 
-/// Throws ModelError naming each bad value and its valid range.
+/// Throws ConfigError naming each bad value and its valid range.
 void validate(const PredictorSettings& settings);
 
 /// Predictor of one scalar force channel. All state is plain data in fixed arrays, with no heap
 /// allocation and no virtual calls, so it is cheap to copy.
 class ForcePredictor {
  public:
-  /// Validates the settings; throws ModelError if they are bad.
+  /// Validates the settings; throws ConfigError if they are bad.
   explicit ForcePredictor(const PredictorSettings& settings = {});
 
   /// Predicted force at the next time step, Eq. (32)/(34): a_n^T Qbar_n when fitted(), the

@@ -23,8 +23,7 @@
 #include "vehicle_track_dynamics/core/coupling/coupling_iteration.hpp"
 #include "vehicle_track_dynamics/core/coupling/force_predictor.hpp"
 #include "vehicle_track_dynamics/core/coupling/scenario.hpp"
-#include "vehicle_track_dynamics/core/integration/newmark_integrator.hpp"
-#include "vehicle_track_dynamics/core/integration/zhai_integrator.hpp"
+#include "vehicle_track_dynamics/core/integration/integration_scheme.hpp"
 #include "vehicle_track_dynamics/core/track/track_irregularity.hpp"
 #include "vehicle_track_dynamics/core/track/track_model.hpp"
 #include "vehicle_track_dynamics/core/vehicle/vehicle_model.hpp"
@@ -120,13 +119,18 @@ class Simulation {
   static ForceChannels channelsOf(const WheelContactSet& contacts);
   /// Kinematics of t_n from t_{n-1}, with the window, mode shapes and irregularity at t_n.
   void advanceKinematics(SimulationState& state) const;
+  /// The subsystems' generalized forces for the wheel-rail forces in `wheels`: the vehicle's
+  /// (with the gyroscopic moments), the rail loads and, unless `track_force` is false, the
+  /// track's generalized force. The one force path of the start, the step and the iteration.
+  void assembleForces(const WheelContactSet& wheels, SimulationState& state,
+                      bool track_force = true) const;
   /// The subsystem response to the forces in `wheels` (the paper's Step 5/8).
   void applyForces(const WheelContactSet& wheels, SimulationState& state) const;
   /// Newmark's iteration: the response to the forces in `wheels` where the wheel-rail model
   /// reads it, the wheelsets' DOFs (into state.vehicle) and the rails at the wheels, without the
   /// full solve. The subsystems are affine in these forces within a step.
-  void respondAtContacts(const WheelContactSet& wheels, SimulationState& state,
-                         RailMotionSet& rails) const;
+  void respondAtContacts(const NewmarkScheme& newmark, const WheelContactSet& wheels,
+                         SimulationState& state, RailMotionSet& rails) const;
   /// The wheel-rail model at the current x_n, v_n (Step 6/7).
   void evaluateContacts(SimulationState& state) const;
   /// The same with the rails' motion at the wheels given.
@@ -140,10 +144,7 @@ class Simulation {
 
   const ScenarioModels& models_;
   Scenario scenario_;
-  ZhaiIntegrator zhai_;
-  NewmarkIntegrator newmark_;
-  NewmarkVehicleSolver newmark_vehicle_;
-  NewmarkTrackSolver newmark_track_;
+  IntegrationScheme scheme_;
   CouplingIteration iteration_;
   WheelRailContactModel contact_;
   /// The largest creep damping rate (1/s) stable at dt beside the track's highest frequency;
