@@ -36,6 +36,7 @@ find_package(catkin REQUIRED COMPONENTS roscpp rosbag std_msgs geometry_msgs std
   visualization_msgs tf2_ros message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(benchmark QUIET)
 
@@ -124,7 +125,8 @@ add_dependencies(vehicle_track_dynamics_ros ${PROJECT_NAME}_generate_messages_cp
 
 # The offline front end: scenario in, CSV, summary JSON and bag out; no ROS master needed.
 add_library(vehicle_track_dynamics_simulate src/tools/simulate_tool.cpp src/tools/csv_writer.cpp)
-target_link_libraries(vehicle_track_dynamics_simulate PUBLIC vehicle_track_dynamics_ros)
+target_link_libraries(vehicle_track_dynamics_simulate PUBLIC vehicle_track_dynamics_ros
+  PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(vehicle_track_dynamics_simulate PRIVATE
   VTD_PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_executable(simulate src/tools/simulate_main.cpp)
@@ -192,6 +194,7 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${test_name} PRIVATE ${VTD_TEST_DEFINES})
   endforeach()
   catkin_add_gtest(test_simulate_tool test/core/test_simulate_tool.cpp)
-  target_link_libraries(test_simulate_tool vehicle_track_dynamics_simulate GTest::gtest_main)
+  target_link_libraries(test_simulate_tool vehicle_track_dynamics_simulate
+    nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(test_simulate_tool PRIVATE ${VTD_TEST_DEFINES})
 endif()

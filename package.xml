@@ -24,7 +24,9 @@
   <build_depend>eigen</build_depend>
   <build_export_depend>eigen</build_export_depend>
   <depend>yaml-cpp</depend>
+  <build_depend>nlohmann-json-dev</build_depend>
 
+  <exec_depend>rviz</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-rosbag</exec_depend>
@@ -32,5 +34,6 @@
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>benchmark</test_depend>
 </package>

@@ -26,6 +26,11 @@ install(TARGETS vehicle_track_dynamics_node simulator visualizer
 # and the node as a process (bad input, SIGINT during recording). A few tens of seconds each.
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  # Each launch file parses and names packages and nodes that exist (roslaunch-check); the
+  # playback's bag need not exist for that.
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch/simulate.launch DEPENDENCIES simulator visualizer)
+  roslaunch_add_file_check(launch/playback.launch bag:=/tmp/recorded.bag DEPENDENCIES visualizer)
   add_rostest(test/ros/live.test DEPENDENCIES simulator visualizer)
   add_rostest(test/ros/realtime.test DEPENDENCIES simulator)
   add_rostest(test/ros/process.test

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- Plays a recorded bag (the simulator's own, a `simulate` tool bag, or `rosbag record`) with
-     --clock into the visualizer and rviz, under simulated time.
+     rosbag play's clock option into the visualizer and rviz, under simulated time.
        roslaunch vehicle_track_dynamics playback.launch bag:=/tmp/run.bag rate:=0.2
      scenario:=FILE (optional) draws that scenario's irregularity into the rails. -->
 <launch>
@@ -16,8 +16,11 @@
 
   <param name="/use_sim_time" value="true"/>
 
+  <!-- An $(eval) must be a whole attribute, so the loop flag is an argument of its own. -->
+  <arg name="loop_flag" value="--loop" if="$(arg loop)"/>
+  <arg name="loop_flag" value="" unless="$(arg loop)"/>
   <node name="player" pkg="rosbag" type="play" output="screen" required="true"
-        args="--clock --rate=$(arg rate) $(eval '--loop' if arg('loop') else '') $(arg bag)"/>
+        args="--clock --rate=$(arg rate) $(arg loop_flag) $(arg bag)"/>
 
   <group ns="vehicle_track">
     <node name="visualizer" pkg="vehicle_track_dynamics" type="visualizer" output="screen">

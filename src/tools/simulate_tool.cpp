@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "vehicle_track_dynamics/core/common/errors.hpp"
 #include "vehicle_track_dynamics/core/coupling/simulation.hpp"
 #include "vehicle_track_dynamics/ros/bag_recorder.hpp"
@@ -80,33 +82,13 @@ std::string parse(int argc, char** argv, Options& options, bool& help) {
   return "";
 }
 
-std::string jsonString(const std::string& text) {
-  std::ostringstream out;
-  out << '"';
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out << '\\' << c;
-    } else if (c == '\n') {
-      out << "\\n";
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c) << std::dec;
-    } else {
-      out << c;
-    }
-  }
-  out << '"';
-  return out.str();
-}
-
-std::string jsonNumber(double value) {
-  if (!std::isfinite(value)) return "null";
-  std::ostringstream out;
-  out << std::setprecision(10) << value;
-  return out.str();
+/// A number for the summary: null where it is not finite (JSON has no NaN or Inf).
+nlohmann::ordered_json jsonNumber(double value) {
+  return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
 }
 
 struct RunOutcome {
-  std::string status = "ok";  // ok, diverged, not_converged, interrupted, output_error
+  std::string status = "ok";  // ok, interrupted, diverged, not_converged, model_error, ...
   std::string error;
   double wall_time_s = 0.0;
   double cpu_time_s = 0.0;
@@ -117,48 +99,41 @@ std::string summaryJson(const Scenario& scenario, const Simulation& simulation,
                         const RunOutcome& outcome) {
   const double simulated = state.vehicle.time_s;
   const auto& loads = simulation.models().vehicle.staticWheelLoads();
-  std::ostringstream j;
-  j << "{\n";
-  j << "  \"status\": " << jsonString(outcome.status) << ",\n";
-  if (!outcome.error.empty()) j << "  \"error\": " << jsonString(outcome.error) << ",\n";
-  j << "  \"scenario\": " << jsonString(scenario.source) << ",\n";
-  j << "  \"method\": " << jsonString(methodName(scenario.solver.method)) << ",\n";
-  j << "  \"integrator\": " << jsonString(integratorName(scenario.solver.integrator)) << ",\n";
-  j << "  \"criterion\": " << jsonString(criterionName(scenario.solver.coupling.criterion))
-    << ",\n";
-  j << "  \"speed_kmh\": " << jsonNumber(scenario.speed_mps * 3.6) << ",\n";
-  j << "  \"dt_s\": " << jsonNumber(scenario.dt_s) << ",\n";
-  j << "  \"threads\": " << simulation.threads() << ",\n";
-  j << "  \"dt_auto\": " << (scenario.automatic_time_step ? "true" : "false") << ",\n";
-  j << "  \"dt_stability_limit_s\": " << jsonNumber(scenario.step_limit_s) << ",\n";
-  j << "  \"dt_stability_limit_by\": " << jsonString(scenario.step_limit_mechanism) << ",\n";
-  j << "  \"steps\": " << stats.steps << ",\n";
-  j << "  \"simulated_time_s\": " << jsonNumber(simulated) << ",\n";
-  j << "  \"distance_m\": " << jsonNumber(simulation.distance(state)) << ",\n";
-  j << "  \"wall_time_s\": " << jsonNumber(outcome.wall_time_s) << ",\n";
-  j << "  \"cpu_time_s\": " << jsonNumber(outcome.cpu_time_s) << ",\n";
-  j << "  \"real_time_factor\": " << jsonNumber(simulated / std::max(outcome.wall_time_s, 1e-9))
-    << ",\n";
-  j << "  \"force_evaluations\": " << stats.force_evaluations << ",\n";
-  j << "  \"evaluations_per_step\": "
-    << jsonNumber(static_cast<double>(stats.force_evaluations) / std::max<long>(stats.steps, 1))
-    << ",\n";
-  j << "  \"iterations_histogram\": {";
+  nlohmann::ordered_json j;
+  j["status"] = outcome.status;
+  if (!outcome.error.empty()) j["error"] = outcome.error;
+  j["scenario"] = scenario.source;
+  j["method"] = methodName(scenario.solver.method);
+  j["integrator"] = integratorName(scenario.solver.integrator);
+  j["criterion"] = criterionName(scenario.solver.coupling.criterion);
+  j["speed_kmh"] = jsonNumber(scenario.speed_mps * 3.6);
+  j["dt_s"] = jsonNumber(scenario.dt_s);
+  j["threads"] = simulation.threads();
+  j["dt_auto"] = scenario.automatic_time_step;
+  j["dt_stability_limit_s"] = jsonNumber(scenario.step_limit_s);
+  j["dt_stability_limit_by"] = scenario.step_limit_mechanism;
+  j["steps"] = stats.steps;
+  j["simulated_time_s"] = jsonNumber(simulated);
+  j["distance_m"] = jsonNumber(simulation.distance(state));
+  j["wall_time_s"] = jsonNumber(outcome.wall_time_s);
+  j["cpu_time_s"] = jsonNumber(outcome.cpu_time_s);
+  j["real_time_factor"] = jsonNumber(simulated / std::max(outcome.wall_time_s, 1e-9));
+  j["force_evaluations"] = stats.force_evaluations;
+  j["evaluations_per_step"] =
+      jsonNumber(static_cast<double>(stats.force_evaluations) / std::max<long>(stats.steps, 1));
+  nlohmann::ordered_json& histogram = j["iterations_histogram"];
   for (int b = 0; b < IterationHistogram::kBuckets; ++b) {
-    j << (b == 0 ? "" : ", ") << jsonString(IterationHistogram::label(b)) << ": "
-      << stats.histogram.steps[b];
+    histogram[IterationHistogram::label(b)] = stats.histogram.steps[b];
   }
-  j << "},\n";
-  j << "  \"statistics_start_m\": " << jsonNumber(scenario.statisticsStartM()) << ",\n";
-  j << "  \"max_abs\": {\"Q_1R_N\": " << jsonNumber(stats.max_abs_q_1r_n)
-    << ", \"P_1R_N\": " << jsonNumber(stats.max_abs_p_1r_n)
-    << ", \"carbody_ay_mps2\": " << jsonNumber(stats.max_abs_car_body_lateral_acceleration_mps2)
-    << ", \"carbody_az_mps2\": " << jsonNumber(stats.max_abs_car_body_vertical_acceleration_mps2)
-    << "},\n";
-  j << "  \"mean_P_1R_N\": " << jsonNumber(stats.mean_p_1r_n) << ",\n";
-  j << "  \"static_wheel_load_N\": " << jsonNumber(loads[0].right_n) << "\n";
-  j << "}\n";
-  return j.str();
+  j["statistics_start_m"] = jsonNumber(scenario.statisticsStartM());
+  j["max_abs"] = {
+      {"Q_1R_N", jsonNumber(stats.max_abs_q_1r_n)},
+      {"P_1R_N", jsonNumber(stats.max_abs_p_1r_n)},
+      {"carbody_ay_mps2", jsonNumber(stats.max_abs_car_body_lateral_acceleration_mps2)},
+      {"carbody_az_mps2", jsonNumber(stats.max_abs_car_body_vertical_acceleration_mps2)}};
+  j["mean_P_1R_N"] = jsonNumber(stats.mean_p_1r_n);
+  j["static_wheel_load_N"] = jsonNumber(loads[0].right_n);
+  return j.dump(2) + "\n";
 }
 
 /// Progress on stderr: percent, simulated time, real-time factor and ETA.

@@ -2,8 +2,10 @@
 // writes the CSV columns, the summary keys and a bag with the four topics; a diverging run exits
 // 3 naming time, step and quantity and still leaves a readable bag.
 #include <gtest/gtest.h>
+
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <nlohmann/json.hpp>
 
 #include <fstream>
 #include <map>
@@ -96,15 +98,25 @@ TEST(SimulateTool, ShortScenarioWritesCsvSummaryAndBag) {
   EXPECT_EQ(rows, 50);
   EXPECT_EQ(last.rfind("0.050000,", 0), 0u) << last;
 
-  // Summary JSON keys.
-  const std::string json = readFile(summary);
-  for (const char* key :
-       {"\"method\": \"wlse\"", "\"integrator\": \"zhai\"", "\"dt_s\": 1e-05", "\"steps\": 5000",
-        "\"simulated_time_s\"", "\"distance_m\"", "\"wall_time_s\"", "\"real_time_factor\"",
-        "\"force_evaluations\"", "\"iterations_histogram\": {\"1\": ", "\"2-4\": ", "\">=20\": ",
-        "\"max_abs\": {\"Q_1R_N\": ", "\"P_1R_N\"", "\"carbody_ay_mps2\"", "\"carbody_az_mps2\"",
-        "\"static_wheel_load_N\": 50168.3"}) {
-    EXPECT_NE(json.find(key), std::string::npos) << key << " not in\n" << json;
+  // The summary, read as JSON (its layout is the library's).
+  const nlohmann::json json = nlohmann::json::parse(readFile(summary));
+  EXPECT_EQ(json.at("status"), "ok");
+  EXPECT_EQ(json.at("method"), "wlse");
+  EXPECT_EQ(json.at("integrator"), "zhai");
+  EXPECT_EQ(json.at("dt_s"), 1e-5);
+  EXPECT_EQ(json.at("steps"), 5000);
+  EXPECT_NEAR(json.at("simulated_time_s").get<double>(), 0.05, 1e-12);
+  EXPECT_NEAR(json.at("static_wheel_load_N").get<double>(), 50168.3, 0.1);
+  for (const char* key : {"distance_m", "wall_time_s", "real_time_factor", "force_evaluations"}) {
+    EXPECT_TRUE(json.at(key).is_number()) << key;
+  }
+  long histogram_steps = 0;
+  for (const char* bucket : {"1", "2-4", "5-9", "10-19", ">=20"}) {
+    histogram_steps += json.at("iterations_histogram").at(bucket).get<long>();
+  }
+  EXPECT_EQ(histogram_steps, 5000);
+  for (const char* key : {"Q_1R_N", "P_1R_N", "carbody_ay_mps2", "carbody_az_mps2"}) {
+    EXPECT_TRUE(json.at("max_abs").at(key).is_number()) << key;
   }
 
   // Bag: four topics, one message each per sample, stamped with simulation time.
@@ -128,7 +140,7 @@ TEST(SimulateTool, DivergenceExitsThreeAndLeavesAReadableBag) {
   EXPECT_EQ(run.exit_code, 3) << run.err;
   EXPECT_NE(run.err.find("non-finite state at t = "), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("(step "), std::string::npos) << run.err;
-  EXPECT_NE(run.out.find("\"status\": \"diverged\""), std::string::npos) << run.out;
+  EXPECT_EQ(nlohmann::json::parse(run.out).at("status"), "diverged") << run.out;
   const auto counts = messagesPerTopic(bag);  // throws if the bag is not readable
   ASSERT_EQ(counts.count("/vehicle_track/contacts"), 1u);
   EXPECT_GT(counts.at("/vehicle_track/contacts"), 0);

@@ -1,8 +1,12 @@
-"""Error type of the analysis tools and the command-line wrapper that turns it into exit 2."""
+"""Error type of the analysis tools and the command-line wrapper that maps errors to the exit
+codes every front end of the package uses (core/common/exit_code.hpp; a test checks that the
+values agree)."""
 import sys
 
 EXIT_OK = 0
 EXIT_BAD_INPUT = 2
+EXIT_FAILED = 3
+EXIT_INTERRUPTED = 130
 
 
 class AnalysisError(Exception):
@@ -13,7 +17,7 @@ def run_main(main, argv=None, tool='analysis'):
     """Call main(argv) and map errors to one stderr line and an exit code, never a traceback.
 
     AnalysisError and unreadable input give 2; Ctrl-C gives 130. Any other exception is a
-    bug, but the user still gets one line (exit 1).
+    bug, but the user still gets one line, and the run counts as failed (3).
     """
     try:
         return main(argv if argv is not None else sys.argv[1:]) or EXIT_OK
@@ -22,7 +26,7 @@ def run_main(main, argv=None, tool='analysis'):
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         sys.stderr.write('%s: interrupted\n' % tool)
-        return 130
+        return EXIT_INTERRUPTED
     except (IOError, OSError) as e:
         sys.stderr.write('%s: error: %s\n' % (tool, e))
         return EXIT_BAD_INPUT
@@ -32,4 +36,4 @@ def run_main(main, argv=None, tool='analysis'):
         import os
         if os.environ.get('VTD_TRACEBACK'):
             raise
-        return 1
+        return EXIT_FAILED
