@@ -1,7 +1,10 @@
 #include "vehicle_track_dynamics/tools/csv_writer.hpp"
 
+#include <array>
 #include <cerrno>
 #include <cstring>
+#include <functional>
+#include <utility>
 
 #include "vehicle_track_dynamics/core/common/errors.hpp"
 
@@ -10,26 +13,81 @@ namespace {
 
 const char* sideName(int side) { return side == 0 ? "L" : "R"; }
 
+/// One column: its name, its printf format and its value in a sample (an int column's value is
+/// exact in a double).
+struct Column {
+  std::string name;
+  const char* format;
+  std::function<double(const Simulation&, const SimulationState&)> value;
+};
+
+/// Every column, in order: the one table the header and the rows are written from.
+const std::vector<Column>& columnTable() {
+  static const std::vector<Column> table = [] {
+    namespace dof = vehicle_dof;
+    std::vector<Column> c;
+    c.push_back({"time_s", "%.6f",
+                 [](const Simulation&, const SimulationState& s) { return s.vehicle.time_s; }});
+    c.push_back({"distance_m", "%.6f",
+                 [](const Simulation& sim, const SimulationState& s) { return sim.distance(s); }});
+    const std::array<std::pair<const char*, int>, 4> pose = {{{"y_m", dof::kLateral},
+                                                              {"z_m", dof::kVertical},
+                                                              {"roll_rad", dof::kRoll},
+                                                              {"yaw_rad", dof::kYaw}}};
+    for (int w = 0; w < dof::kWheelsets; ++w) {
+      for (const auto& [quantity, local] : pose) {
+        const int i = dof::index(dof::wheelsetBody(w), local);
+        c.push_back({"ws" + std::to_string(w + 1) + "_" + quantity, "%.9g",
+                     [i](const Simulation&, const SimulationState& s) { return s.vehicle.x(i); }});
+      }
+    }
+    auto perWheel = [&c](const char* prefix, const char* unit, auto value) {
+      for (int i = 0; i < kWheels; ++i) {
+        c.push_back({prefix + std::to_string(i / 2 + 1) + sideName(i % 2) + unit, "%.9g",
+                     [i, value](const Simulation& sim, const SimulationState& s) {
+                       return value(sim, s, i);
+                     }});
+      }
+    };
+    perWheel("Q_", "_N", [](const Simulation&, const SimulationState& s, int i) {
+      return s.contacts[i].lateral_force_n();
+    });
+    perWheel("P_", "_N", [](const Simulation&, const SimulationState& s, int i) {
+      return s.contacts[i].vertical_force_n();
+    });
+    perWheel("rail_y_", "_m", [](const Simulation& sim, const SimulationState& s, int i) {
+      return sim.railAtWheel(s, i).lateral_m;
+    });
+    perWheel("rail_z_", "_m", [](const Simulation& sim, const SimulationState& s, int i) {
+      return sim.railAtWheel(s, i).vertical_m;
+    });
+    perWheel("start_Q_", "_N", [](const Simulation&, const SimulationState& s, int i) {
+      return s.start[lateralChannel(i)];
+    });
+    perWheel("start_P_", "_N", [](const Simulation&, const SimulationState& s, int i) {
+      return s.start[verticalChannel(i)];
+    });
+    const int ay = dof::index(dof::kCarBody, dof::kLateral);
+    const int az = dof::index(dof::kCarBody, dof::kVertical);
+    c.push_back({"carbody_ay_mps2", "%.9g",
+                 [ay](const Simulation&, const SimulationState& s) { return s.vehicle.a(ay); }});
+    c.push_back({"carbody_az_mps2", "%.9g",
+                 [az](const Simulation&, const SimulationState& s) { return s.vehicle.a(az); }});
+    c.push_back({"iterations", "%.0f", [](const Simulation&, const SimulationState& s) {
+                   return static_cast<double>(s.evaluations);
+                 }});
+    c.push_back({"residual", "%.3g",
+                 [](const Simulation&, const SimulationState& s) { return s.residual.value; }});
+    return c;
+  }();
+  return table;
+}
+
 }  // namespace
 
 std::vector<std::string> SimulationCsvWriter::columns() {
-  std::vector<std::string> names = {"time_s", "distance_m"};
-  for (int w = 1; w <= vehicle_dof::kWheelsets; ++w) {
-    const std::string ws = "ws" + std::to_string(w) + "_";
-    for (const char* quantity : {"y_m", "z_m", "roll_rad", "yaw_rad"})
-      names.push_back(ws + quantity);
-  }
-  for (const char* prefix : {"Q_", "P_", "rail_y_", "rail_z_", "start_Q_", "start_P_"}) {
-    for (int w = 1; w <= vehicle_dof::kWheelsets; ++w) {
-      for (int side = 0; side < 2; ++side) {
-        const bool force = prefix[0] == 'Q' || prefix[0] == 'P' || prefix[0] == 's';
-        names.push_back(prefix + std::to_string(w) + sideName(side) + (force ? "_N" : "_m"));
-      }
-    }
-  }
-  for (const char* name : {"carbody_ay_mps2", "carbody_az_mps2", "iterations", "residual"}) {
-    names.push_back(name);
-  }
+  std::vector<std::string> names;
+  for (const Column& column : columnTable()) names.push_back(column.name);
   return names;
 }
 
@@ -56,30 +114,13 @@ SimulationCsvWriter::~SimulationCsvWriter() {
 
 void SimulationCsvWriter::write(const Simulation& simulation, const SimulationState& state) {
   if (file_ == nullptr) throw Error("CSV '" + path_ + "' is closed");
-  namespace dof = vehicle_dof;
-  const VehicleState& v = state.vehicle;
-  std::fprintf(file_, "%.6f,%.6f", v.time_s, simulation.distance(state));
-  for (int w = 0; w < dof::kWheelsets; ++w) {
-    const int body = dof::wheelsetBody(w);
-    std::fprintf(file_, ",%.9g,%.9g,%.9g,%.9g", v.x(dof::index(body, dof::kLateral)),
-                 v.x(dof::index(body, dof::kVertical)), v.x(dof::index(body, dof::kRoll)),
-                 v.x(dof::index(body, dof::kYaw)));
+  bool first = true;
+  for (const Column& column : columnTable()) {
+    if (!first) std::fputc(',', file_);
+    first = false;
+    std::fprintf(file_, column.format, column.value(simulation, state));
   }
-  for (int i = 0; i < kWheels; ++i)
-    std::fprintf(file_, ",%.9g", state.contacts[i].lateral_force_n());
-  for (int i = 0; i < kWheels; ++i)
-    std::fprintf(file_, ",%.9g", state.contacts[i].vertical_force_n());
-  for (int i = 0; i < kWheels; ++i) {
-    std::fprintf(file_, ",%.9g", simulation.railAtWheel(state, i).lateral_m);
-  }
-  for (int i = 0; i < kWheels; ++i) {
-    std::fprintf(file_, ",%.9g", simulation.railAtWheel(state, i).vertical_m);
-  }
-  for (int i = 0; i < kWheels; ++i) std::fprintf(file_, ",%.9g", state.start[lateralChannel(i)]);
-  for (int i = 0; i < kWheels; ++i) std::fprintf(file_, ",%.9g", state.start[verticalChannel(i)]);
-  std::fprintf(file_, ",%.9g,%.9g,%d,%.3g\n", v.a(dof::index(dof::kCarBody, dof::kLateral)),
-               v.a(dof::index(dof::kCarBody, dof::kVertical)), state.evaluations,
-               state.residual.value);
+  std::fputc('\n', file_);
 }
 
 void SimulationCsvWriter::close() {
