@@ -217,11 +217,14 @@ void Simulation::evaluateContactsAt(SimulationState& state, const RailMotionSet&
   }
 }
 
-void Simulation::assembleForces(const WheelContactSet& wheels, SimulationState& state,
-                                bool track_force) const {
+void Simulation::assembleVehicleForces(const WheelContactSet& wheels,
+                                       SimulationState& state) const {
   contact_.assembleForces(wheels, state.vehicle_centre_x_m, state.vehicle_force, state.rail_loads);
   models_.vehicle.addGyroscopicForces(state.vehicle.v, scenario_.speed_mps, state.vehicle_force);
-  if (!track_force) return;
+}
+
+void Simulation::assembleForces(const WheelContactSet& wheels, SimulationState& state) const {
+  assembleVehicleForces(wheels, state);
   models_.track.assembleWheelsetLoads(state.rail_loads.data(), vehicle_dof::kWheelsets,
                                       state.wheel_shapes, state.track_force);
 }
@@ -247,7 +250,7 @@ void Simulation::applyForces(const WheelContactSet& wheels, SimulationState& sta
 
 void Simulation::respondAtContacts(const NewmarkScheme& newmark, const WheelContactSet& wheels,
                                    SimulationState& state, RailMotionSet& rails) const {
-  assembleForces(wheels, state, false);  // the rail response takes the rail loads themselves
+  assembleVehicleForces(wheels, state);  // the rail response takes the rail loads themselves
   newmark.vehicle.respondAtWheelsets(state.vehicle_predictor, state.vehicle_force, state.vehicle);
   newmark.track.railResponse(state.wheel_shapes, state.rail_loads.data(), state.free_rails.data(),
                              state.rail_workspace, rails.data());

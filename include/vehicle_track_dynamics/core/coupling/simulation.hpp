@@ -119,11 +119,12 @@ class Simulation {
   static ForceChannels channelsOf(const WheelContactSet& contacts);
   /// Kinematics of t_n from t_{n-1}, with the window, mode shapes and irregularity at t_n.
   void advanceKinematics(SimulationState& state) const;
-  /// The subsystems' generalized forces for the wheel-rail forces in `wheels`: the vehicle's
-  /// (with the gyroscopic moments), the rail loads and, unless `track_force` is false, the
-  /// track's generalized force. The one force path of the start, the step and the iteration.
-  void assembleForces(const WheelContactSet& wheels, SimulationState& state,
-                      bool track_force = true) const;
+  /// The vehicle's generalized force (with the gyroscopic moments) and the rail loads for the
+  /// wheel-rail forces in `wheels`.
+  void assembleVehicleForces(const WheelContactSet& wheels, SimulationState& state) const;
+  /// That and the track's generalized force from the rail loads: the one force path of the
+  /// start and the step.
+  void assembleForces(const WheelContactSet& wheels, SimulationState& state) const;
   /// The subsystem response to the forces in `wheels` (the paper's Step 5/8).
   void applyForces(const WheelContactSet& wheels, SimulationState& state) const;
   /// Newmark's iteration: the response to the forces in `wheels` where the wheel-rail model
