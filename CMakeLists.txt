@@ -79,6 +79,8 @@ add_library(vehicle_track_dynamics_core
   src/core/contact/hertz_normal_force.cpp
   src/core/contact/profile.cpp
   src/core/contact/contact_geometry.cpp
+  src/core/contact/contact_table.cpp
+  src/core/contact/rigid_wheelset_contact.cpp
   src/core/contact/hertz_ellipse.cpp
   src/core/contact/kalker_coefficients.cpp
   src/core/contact/fastsim.cpp

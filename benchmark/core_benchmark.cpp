@@ -113,6 +113,7 @@ const DefaultModels& defaultModels() {
 // search (the reference).
 void BM_ContactGeometry(benchmark::State& bench) {
   const WheelRailGeometry& geometry = defaultModels().geometry;
+  const ContactTable& table = defaultModels().table;
   const bool tabulated = bench.range(0) == 1;
   WheelsetPose pose;
   RailPose rail;
@@ -121,7 +122,7 @@ void BM_ContactGeometry(benchmark::State& bench) {
   long i = 0;
   for (auto _ : bench) {
     pose.lateral_m = 2e-3 + 1e-9 * (i++ % 1000);
-    const ContactGeometry g = tabulated ? geometry.lookup(WheelSide::kLeft, pose, rail)
+    const ContactGeometry g = tabulated ? table.lookup(WheelSide::kLeft, pose, rail)
                                         : geometry.solve(WheelSide::kLeft, pose, rail);
     sink += g.vertical_gap_m;
   }

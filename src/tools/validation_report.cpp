@@ -9,6 +9,7 @@
 #include <string>
 
 #include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/contact/rigid_wheelset_contact.hpp"
 #include "vehicle_track_dynamics/core/coupling/simulation.hpp"
 #include "vehicle_track_dynamics/core/coupling/step_limit.hpp"
 #include "vehicle_track_dynamics/validation/default_models.hpp"
@@ -234,7 +235,7 @@ void contactSection(const DefaultModels& models, const std::string& csv_dir) {
   double flange_from = 0.0;
   for (int i = -120; i <= 120; ++i) {
     const double y = i * 1e-4;
-    const RigidWheelsetContact c = geometry.solveRigid(y);
+    const RigidWheelsetContact c = solveRigidWheelset(geometry, y);
     if (csv.is_open()) {
       csv << y << "," << c.rollingRadiusDifference() << "," << c.left.contact_angle_rad << ","
           << c.right.contact_angle_rad << "\n";
@@ -258,9 +259,9 @@ void contactSection(const DefaultModels& models, const std::string& csv_dir) {
                "test: 0.10-0.30 at 3 mm.\n\n| amplitude (mm) | equivalent conicity |\n|---|---|\n";
   for (const double amplitude : {1e-3, 2e-3, 3e-3, 4e-3, 6e-3, 8e-3}) {
     std::cout << "| " << fmt("%.0f", amplitude * 1e3) << " | "
-              << fmt("%.4f", geometry.equivalentConicity(amplitude)) << " |\n";
+              << fmt("%.4f", equivalentConicity(geometry, amplitude)) << " |\n";
   }
-  const validation::TableAgreement table = validation::compareTableWithOnlineSearch(geometry);
+  const validation::TableAgreement table = validation::compareTableWithOnlineSearch(models.table);
   std::cout << "\n### Tabulated fast path\n\nTest `TableAgreesWithOnlineSearch`: over "
             << table.lookups
             << " wheel lookups at wheelset poses of a dynamic run (rigid contact from -12 to "

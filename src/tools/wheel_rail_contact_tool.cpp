@@ -18,6 +18,7 @@
 #include "vehicle_track_dynamics/core/contact/contact_geometry.hpp"
 #include "vehicle_track_dynamics/core/contact/hertz_normal_force.hpp"
 #include "vehicle_track_dynamics/core/contact/profile.hpp"
+#include "vehicle_track_dynamics/core/contact/rigid_wheelset_contact.hpp"
 #include "vehicle_track_dynamics/core/contact/wheel_rail_contact.hpp"
 #include "vehicle_track_dynamics/core/track/track_model.hpp"
 #include "vehicle_track_dynamics/core/track/track_parameters.hpp"
@@ -461,13 +462,13 @@ Table geometryTable(const WheelRailGeometry& geometry, const Options& o) {
     table.header = splitColumns(kConicityColumns);
     for (int amplitude_mm = 1; amplitude_mm <= 10; ++amplitude_mm) {
       const double amplitude_m = 1e-3 * amplitude_mm;
-      table.rows.push_back({amplitude_m, geometry.equivalentConicity(amplitude_m)});
+      table.rows.push_back({amplitude_m, equivalentConicity(geometry, amplitude_m)});
     }
     return table;
   }
   table.header = splitColumns(kGeometryColumns);
   for (const double y : lateralGrid(o.lateral_range_m, o.lateral_step_m)) {
-    const RigidWheelsetContact contact = geometry.solveRigid(y);
+    const RigidWheelsetContact contact = solveRigidWheelset(geometry, y);
     requireContact(contact);
     table.rows.push_back({y, contact.roll_rad, contact.left.rolling_radius_m,
                           contact.right.rolling_radius_m, contact.rollingRadiusDifference(),
@@ -528,10 +529,10 @@ Table quasistaticTable(const WheelRailGeometry& geometry, const Options& o) {
   const TrackModel track(track_parameters);
   WheelRailContactSettings settings;
   settings.friction_coefficient = o.friction_coefficient;
-  settings.use_table = false;  // one pose: the online search is exact and cheap enough
+  // One pose: the online search is exact and cheap enough.
   const WheelRailContactModel model(vehicle, track, geometry, settings);
 
-  const RigidWheelsetContact rigid = geometry.solveRigid(o.lateral_m, o.yaw_rad);
+  const RigidWheelsetContact rigid = solveRigidWheelset(geometry, o.lateral_m, o.yaw_rad);
   requireContact(rigid);
   WheelRailContactModel::WheelKinematics kinematics;
   kinematics.pose.lateral_m = o.lateral_m;

@@ -7,8 +7,7 @@ DefaultModels::DefaultModels(const std::string& package_dir)
       track(loadTrackParameters(package_dir + "/config/tracks/ballasted_two_layer.yaml")),
       geometry(Profile::load(package_dir + "/config/profiles/s1002_wheel.csv", ProfileKind::kWheel),
                Profile::load(package_dir + "/config/profiles/uic60_rail.csv", ProfileKind::kRail),
-               wheelRailPairSettings(vehicle.parameters(), track.parameters())) {
-  geometry.tabulateCached(defaultTableCacheDirectory());
-}
+               wheelRailPairSettings(vehicle.parameters(), track.parameters())),
+      table(ContactTable::cached(geometry, defaultTableCacheDirectory())) {}
 
 }  // namespace vtd

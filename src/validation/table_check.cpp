@@ -1,15 +1,18 @@
 #include "vehicle_track_dynamics/validation/table_check.hpp"
 
+#include "vehicle_track_dynamics/core/contact/rigid_wheelset_contact.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace vtd::validation {
 
-TableAgreement compareTableWithOnlineSearch(const WheelRailGeometry& geometry) {
+TableAgreement compareTableWithOnlineSearch(const ContactTable& table) {
+  const WheelRailGeometry& geometry = table.geometry();
   TableAgreement result;
   int from_table = 0;
   for (double y = -0.012; y <= 0.012; y += 0.00017) {
-    const RigidWheelsetContact rigid = geometry.solveRigid(y);
+    const RigidWheelsetContact rigid = solveRigidWheelset(geometry, y);
     for (const double roll : {-2e-3, -0.3e-3, 0.0, 0.45e-3, 1.7e-3}) {
       for (const double yaw : {0.0, 2e-3}) {
         WheelsetPose pose;
@@ -23,7 +26,7 @@ TableAgreement compareTableWithOnlineSearch(const WheelRailGeometry& geometry) {
         rail.roll_rad = -1e-3;
         for (const WheelSide side : {WheelSide::kLeft, WheelSide::kRight}) {
           const ContactGeometry online = geometry.solve(side, pose, rail);
-          const ContactGeometry fast = geometry.lookup(side, pose, rail);
+          const ContactGeometry fast = table.lookup(side, pose, rail);
           ++result.lookups;
           from_table += fast.from_table;
           result.worst_position_m =

@@ -12,6 +12,8 @@
 #include <random>
 
 #include "vehicle_track_dynamics/core/contact/contact_geometry.hpp"
+#include "vehicle_track_dynamics/core/contact/contact_table.hpp"
+#include "vehicle_track_dynamics/core/contact/rigid_wheelset_contact.hpp"
 #include "vehicle_track_dynamics/validation/table_check.hpp"
 
 namespace vtd {
@@ -20,14 +22,15 @@ namespace {
 const std::string kProfiles = std::string(VTD_SOURCE_DIR) + "/config/profiles";
 
 const WheelRailGeometry& s1002() {
-  static const std::unique_ptr<WheelRailGeometry> geometry = [] {
-    auto g = std::make_unique<WheelRailGeometry>(
-        Profile::load(kProfiles + "/s1002_wheel.csv", ProfileKind::kWheel),
-        Profile::load(kProfiles + "/uic60_rail.csv", ProfileKind::kRail), WheelRailPairSettings{});
-    g->tabulate();
-    return g;
-  }();
-  return *geometry;
+  static const WheelRailGeometry geometry(
+      Profile::load(kProfiles + "/s1002_wheel.csv", ProfileKind::kWheel),
+      Profile::load(kProfiles + "/uic60_rail.csv", ProfileKind::kRail), WheelRailPairSettings{});
+  return geometry;
+}
+
+const ContactTable& s1002Table() {
+  static const ContactTable table(s1002());
+  return table;
 }
 
 // A rail head of crown radius `crown` over |s| <= 20 mm with steep sides, z up, origin on top.
@@ -62,10 +65,10 @@ TEST(ContactGeometry, ConicalWheelGivesTheConeRollingRadiusDifference) {
   const WheelRailGeometry cone(Profile(u, z, ProfileKind::kWheel, "cone"), crownedRail(0.3),
                                flatTrack());
   const double lambda = 0.05, crown = 0.3, r0 = 0.43;
-  const RigidWheelsetContact centred = cone.solveRigid(0.0);
+  const RigidWheelsetContact centred = solveRigidWheelset(cone, 0.0);
   const double e0 = 0.5 * (centred.left.wheel_point_m.y() - centred.right.wheel_point_m.y());
   for (const double y : {0.5e-3, 1e-3, 2e-3, 3e-3}) {
-    const RigidWheelsetContact contact = cone.solveRigid(y);
+    const RigidWheelsetContact contact = solveRigidWheelset(cone, y);
     const double expected = 2 * lambda * y * (e0 + lambda * crown) / (e0 - lambda * r0);
     EXPECT_NEAR(contact.rollingRadiusDifference(), expected, 0.01 * expected) << y;
     EXPECT_NEAR(contact.left.contact_angle_rad - contact.roll_rad, std::atan(0.05), 1e-3);
@@ -99,10 +102,10 @@ TEST(ContactGeometry, CircularArcsTouchOnTheLineOfCentres) {
 }
 
 TEST(ContactGeometry, SymmetricProfilesGiveAnOddRollingRadiusDifference) {
-  EXPECT_NEAR(s1002().solveRigid(0.0).rollingRadiusDifference(), 0.0, 1e-12);
+  EXPECT_NEAR(solveRigidWheelset(s1002(), 0.0).rollingRadiusDifference(), 0.0, 1e-12);
   for (const double y : {0.7e-3, 2.3e-3, 5.1e-3}) {
-    EXPECT_NEAR(s1002().solveRigid(y).rollingRadiusDifference(),
-                -s1002().solveRigid(-y).rollingRadiusDifference(), 1e-9);
+    EXPECT_NEAR(solveRigidWheelset(s1002(), y).rollingRadiusDifference(),
+                -solveRigidWheelset(s1002(), -y).rollingRadiusDifference(), 1e-9);
   }
 }
 
@@ -126,14 +129,14 @@ TEST(ContactGeometry, MovingBothRailsEqualsMovingTheWheelsetBack) {
 }
 
 TEST(ContactGeometry, S1002OnCanted60E1HasPlausibleConicityAndFlangeContact) {
-  const double conicity = s1002().equivalentConicity(3e-3);
+  const double conicity = equivalentConicity(s1002(), 3e-3);
   RecordProperty("equivalent_conicity_3mm", std::to_string(conicity));
   EXPECT_GT(conicity, 0.10);
   EXPECT_LT(conicity, 0.30);
   // Flange contact: the leading wheel's contact angle passes 30 degrees.
   double flange_from = 0.0;
   for (double y = 0.0; y < 0.012; y += 1e-4) {
-    if (s1002().solveRigid(y).left.contact_angle_rad > 30.0 * M_PI / 180.0) {
+    if (solveRigidWheelset(s1002(), y).left.contact_angle_rad > 30.0 * M_PI / 180.0) {
       flange_from = y;
       break;
     }
@@ -142,7 +145,7 @@ TEST(ContactGeometry, S1002OnCanted60E1HasPlausibleConicityAndFlangeContact) {
   EXPECT_GT(flange_from, 4e-3);
   EXPECT_LT(flange_from, 8e-3);
   // In flange contact the angle reaches the S1002 flange angle of about 70 degrees.
-  EXPECT_NEAR(s1002().solveRigid(7e-3).left.contact_angle_rad * 180 / M_PI, 65.0, 7.0);
+  EXPECT_NEAR(solveRigidWheelset(s1002(), 7e-3).left.contact_angle_rad * 180 / M_PI, 65.0, 7.0);
 }
 
 TEST(ContactGeometry, LiftOffGivesAPositiveGap) {
@@ -159,14 +162,15 @@ TEST(ContactGeometry, TableFindsTheMinimumOfANearConformalJumpCell) {
   // 5 nm above the minimum, which biased which point won. Around that pose, every lookup must
   // find the online search's gap.
   const WheelRailGeometry& geometry = s1002();
+  const ContactTable& table = s1002Table();
   double worst = 0.0;
   for (double lateral = 0.10e-3; lateral <= 0.70e-3; lateral += 0.01e-3) {
     for (double roll = 4.0e-6; roll <= 5.6e-6; roll += 0.2e-6) {
       const WheelsetPose wheelset{lateral, 0.0, roll, 1.11e-4};
       const RailPose rail{7e-6, -0.5e-3, 2.94e-4};
-      const double table = geometry.lookup(WheelSide::kLeft, wheelset, rail).vertical_gap_m;
+      const double fast = table.lookup(WheelSide::kLeft, wheelset, rail).vertical_gap_m;
       const double search = geometry.solve(WheelSide::kLeft, wheelset, rail).vertical_gap_m;
-      worst = std::max(worst, table - search);
+      worst = std::max(worst, fast - search);
     }
   }
   EXPECT_LE(worst, 1e-10);
@@ -216,7 +220,7 @@ TEST(ContactGeometry, TableFollowsADrainedBranchWithoutTheOnlineSearch) {
   };
   const WheelRailGeometry& geometry = s1002();
   for (const Pose& pose : poses) {
-    const ContactBranches table = geometry.lookupBranches(pose.side, pose.wheelset, pose.rail);
+    const ContactBranches table = s1002Table().lookupBranches(pose.side, pose.wheelset, pose.rail);
     const ContactBranches search = geometry.solveBranches(pose.side, pose.wheelset, pose.rail);
     SCOPED_TRACE("lateral " + std::to_string(pose.wheelset.lateral_m));
     EXPECT_TRUE(table.branch[0].from_table);  // the old lookup fell back to the online search
@@ -232,7 +236,8 @@ TEST(ContactGeometry, TableFollowsADrainedBranchWithoutTheOnlineSearch) {
 TEST(ContactGeometry, TableAgreesWithOnlineSearch) {
   // Poses of a wheelset in contact (rigid solution, then perturbed as in a dynamic run), over
   // moving rails: within 10 um on positions, 1 um on the gap, 0.5 % on angle and radius.
-  const validation::TableAgreement agreement = validation::compareTableWithOnlineSearch(s1002());
+  const validation::TableAgreement agreement =
+      validation::compareTableWithOnlineSearch(s1002Table());
   RecordProperty("worst_position_um", std::to_string(agreement.worst_position_m * 1e6));
   RecordProperty("table_share", std::to_string(agreement.table_share));
   EXPECT_GT(agreement.table_share, 0.5);
@@ -242,10 +247,14 @@ TEST(ContactGeometry, TableAgreesWithOnlineSearch) {
   EXPECT_LT(agreement.worst_relative_radius, 0.005);
 }
 
-WheelRailGeometry s1002Untabulated(const WheelRailPairSettings& settings = {}) {
+WheelRailGeometry s1002With(const WheelRailPairSettings& settings) {
   return WheelRailGeometry(Profile::load(kProfiles + "/s1002_wheel.csv", ProfileKind::kWheel),
                            Profile::load(kProfiles + "/uic60_rail.csv", ProfileKind::kRail),
                            settings);
+}
+
+ContactTable::Source sourceOf(const std::filesystem::path& directory) {
+  return ContactTable::cached(s1002(), directory.string()).source();
 }
 
 std::vector<std::filesystem::path> filesIn(const std::filesystem::path& directory) {
@@ -255,13 +264,13 @@ std::vector<std::filesystem::path> filesIn(const std::filesystem::path& director
   return files;
 }
 
-TEST(ContactTableCache, LoadsBitForBitTheTableTabulateBuilds) {
+TEST(ContactTableCache, LoadsBitForBitTheTableTheConstructorBuilds) {
   const std::filesystem::path directory = std::filesystem::path(::testing::TempDir()) /
                                           ("vtd_table_cache_" + std::to_string(::getpid()));
   std::filesystem::remove_all(directory);
-  WheelRailGeometry built = s1002Untabulated(), loaded = s1002Untabulated();
-  EXPECT_EQ(built.tabulateCached(directory), WheelRailGeometry::TableSource::kBuilt);
-  EXPECT_EQ(loaded.tabulateCached(directory), WheelRailGeometry::TableSource::kCache);
+  EXPECT_EQ(sourceOf(directory), ContactTable::Source::kBuilt);
+  const ContactTable loaded = ContactTable::cached(s1002(), directory.string());
+  EXPECT_EQ(loaded.source(), ContactTable::Source::kCache);
   std::mt19937 random(7);
   std::uniform_real_distribution<double> lateral(-0.012, 0.012), roll(-0.006, 0.006),
       rail(-1e-3, 1e-3);
@@ -274,7 +283,7 @@ TEST(ContactTableCache, LoadsBitForBitTheTableTabulateBuilds) {
     rail_pose.lateral_m = rail(random);
     rail_pose.vertical_m = rail(random);
     for (const WheelSide side : {WheelSide::kLeft, WheelSide::kRight}) {
-      const ContactGeometry reference = s1002().lookup(side, pose, rail_pose);
+      const ContactGeometry reference = s1002Table().lookup(side, pose, rail_pose);
       const ContactGeometry cached = loaded.lookup(side, pose, rail_pose);
       ASSERT_EQ(reference.wheel_profile_y_m, cached.wheel_profile_y_m) << k;
       ASSERT_EQ(reference.vertical_gap_m, cached.vertical_gap_m) << k;
@@ -283,8 +292,8 @@ TEST(ContactTableCache, LoadsBitForBitTheTableTabulateBuilds) {
   // Other inputs have another key: a wider gauge is not served the standard gauge's table.
   WheelRailPairSettings wide;
   wide.gauge_m = 1.445;
-  WheelRailGeometry other = s1002Untabulated(wide);
-  EXPECT_EQ(other.tabulateCached(directory), WheelRailGeometry::TableSource::kBuilt);
+  const WheelRailGeometry other = s1002With(wide);
+  EXPECT_EQ(ContactTable::cached(other, directory.string()).source(), ContactTable::Source::kBuilt);
   EXPECT_EQ(filesIn(directory).size(), 2u);
   std::filesystem::remove_all(directory);
 }
@@ -293,8 +302,7 @@ TEST(ContactTableCache, ADamagedFileIsRebuiltAndReplacedAndNoCacheOnlyCostsTheBu
   const std::filesystem::path directory = std::filesystem::path(::testing::TempDir()) /
                                           ("vtd_table_damage_" + std::to_string(::getpid()));
   std::filesystem::remove_all(directory);
-  WheelRailGeometry first = s1002Untabulated();
-  ASSERT_EQ(first.tabulateCached(directory), WheelRailGeometry::TableSource::kBuilt);
+  ASSERT_EQ(sourceOf(directory), ContactTable::Source::kBuilt);
   ASSERT_EQ(filesIn(directory).size(), 1u);
   const std::filesystem::path file = filesIn(directory).front();
   {
@@ -304,19 +312,19 @@ TEST(ContactTableCache, ADamagedFileIsRebuiltAndReplacedAndNoCacheOnlyCostsTheBu
     f.seekp(4096);
     f.put(static_cast<char>(byte ^ 0x5a));  // one bit pattern changed inside the table
   }
-  WheelRailGeometry flipped = s1002Untabulated(), reread = s1002Untabulated();
-  EXPECT_EQ(flipped.tabulateCached(directory), WheelRailGeometry::TableSource::kBuilt);
-  EXPECT_EQ(reread.tabulateCached(directory), WheelRailGeometry::TableSource::kCache);
+  EXPECT_EQ(sourceOf(directory), ContactTable::Source::kBuilt);  // the flipped byte
+  EXPECT_EQ(sourceOf(directory), ContactTable::Source::kCache);  // its replacement
   std::filesystem::resize_file(file, 100);
-  WheelRailGeometry truncated = s1002Untabulated();
-  EXPECT_EQ(truncated.tabulateCached(directory), WheelRailGeometry::TableSource::kBuilt);
+  EXPECT_EQ(sourceOf(directory), ContactTable::Source::kBuilt);
   EXPECT_EQ(filesIn(directory).size(), 1u);  // no temporary left behind
   // No cache, or one that cannot be made: the table is built and works.
-  WheelRailGeometry none = s1002Untabulated(), unmakeable = s1002Untabulated();
-  EXPECT_EQ(none.tabulateCached(""), WheelRailGeometry::TableSource::kBuilt);
-  EXPECT_EQ(unmakeable.tabulateCached((directory / "a" / "b" / "c").string()),
-            WheelRailGeometry::TableSource::kBuilt);
-  EXPECT_TRUE(unmakeable.tabulated());
+  EXPECT_EQ(sourceOf(""), ContactTable::Source::kBuilt);
+  const ContactTable unmakeable =
+      ContactTable::cached(s1002(), (directory / "a" / "b" / "c").string());
+  EXPECT_EQ(unmakeable.source(), ContactTable::Source::kBuilt);
+  const ContactGeometry looked_up = unmakeable.lookup(WheelSide::kLeft, {}, {});
+  EXPECT_TRUE(looked_up.from_table);
+  EXPECT_EQ(looked_up.vertical_gap_m, s1002Table().lookup(WheelSide::kLeft, {}, {}).vertical_gap_m);
   std::filesystem::remove_all(directory);
 }
 

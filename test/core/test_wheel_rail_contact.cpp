@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 
+#include "vehicle_track_dynamics/core/contact/rigid_wheelset_contact.hpp"
 #include "vehicle_track_dynamics/core/contact/wheel_rail_contact.hpp"
 
 namespace vtd {
@@ -19,6 +20,7 @@ struct Fixture {
   VehicleModel vehicle{VehicleParameters{}};
   TrackModel track{TrackParameters{}};
   std::unique_ptr<WheelRailGeometry> geometry;
+  std::unique_ptr<ContactTable> table;
   std::unique_ptr<WheelRailContactModel> contact;
   TrackState track_state;
   VehicleState vehicle_state;
@@ -28,9 +30,9 @@ struct Fixture {
     geometry = std::make_unique<WheelRailGeometry>(
         Profile::load(kProfiles + "/s1002_wheel.csv", ProfileKind::kWheel),
         Profile::load(kProfiles + "/uic60_rail.csv", ProfileKind::kRail), WheelRailPairSettings{});
-    geometry->tabulate();
-    contact = std::make_unique<WheelRailContactModel>(vehicle, track, *geometry,
-                                                      WheelRailContactSettings{});
+    table = std::make_unique<ContactTable>(*geometry);
+    contact =
+        std::make_unique<WheelRailContactModel>(vehicle, track, *table, WheelRailContactSettings{});
     vehicle_state = vehicle.equilibriumState();
     track_state = track.restState(0.0);
     shapes.setZero(4, track.modes());
@@ -154,7 +156,7 @@ TEST(WheelRailContact, BlendedReferenceCarriesTheStaticLoads) {
   Fixture& f = fixture();
   WheelRailContactSettings settings;
   settings.branch_blend_gap_m = 2e-6;
-  WheelRailContactModel model(f.vehicle, f.track, *f.geometry, settings);
+  WheelRailContactModel model(f.vehicle, f.track, *f.table, settings);
   model.setReference(f.vehicle_state, f.track_state, f.shapes, f.irregularity);
   WheelContactSet contacts;
   VehicleVector force;
@@ -192,7 +194,6 @@ TEST(WheelRailContact, ForcesStayContinuousAcrossTheFlangeApartFromTheJump) {
   // gives the same forces as the online search.
   Fixture& f = fixture();
   WheelRailContactSettings online_settings;
-  online_settings.use_table = false;
   const WheelRailContactModel online(f.vehicle, f.track, *f.geometry, online_settings);
   const WheelRailContactModel& fast = *f.contact;
   const double speed = 30.0;
@@ -200,7 +201,7 @@ TEST(WheelRailContact, ForcesStayContinuousAcrossTheFlangeApartFromTheJump) {
   int jumps = 0;
   for (int i = 0; i <= 400; ++i) {
     const double y = i * 2e-5;
-    const RigidWheelsetContact rigid = f.geometry->solveRigid(y);
+    const RigidWheelsetContact rigid = solveRigidWheelset(*f.geometry, y);
     WheelRailContactModel::WheelKinematics k = rolling(speed, 0.43);
     k.pose.lateral_m = y;
     k.pose.roll_rad = rigid.roll_rad;
@@ -241,7 +242,7 @@ TEST(WheelRailContact, ForcesStayContinuousAcrossTheFlangeApartFromTheJump) {
 // The pose of the sweeps below: rigid contact at lateral y, pressed 20 um into the rails.
 WheelRailContactModel::WheelKinematics pressedAt(const WheelRailGeometry& geometry, double y) {
   const double speed = 30.0;
-  const RigidWheelsetContact rigid = geometry.solveRigid(y);
+  const RigidWheelsetContact rigid = solveRigidWheelset(geometry, y);
   WheelRailContactModel::WheelKinematics k = rolling(speed, 0.43);
   k.pose.lateral_m = y;
   k.pose.roll_rad = rigid.roll_rad;
@@ -260,8 +261,7 @@ TEST(WheelRailContact, TwoNearlyEqualGapMinimaAreBlendedContinuously) {
   Fixture& f = fixture();
   WheelRailContactSettings single_settings, online_settings;
   single_settings.branch_blend_gap_m = 0.0;
-  online_settings.use_table = false;
-  const WheelRailContactModel single(f.vehicle, f.track, *f.geometry, single_settings);
+  const WheelRailContactModel single(f.vehicle, f.track, *f.table, single_settings);
   const WheelRailContactModel online(f.vehicle, f.track, *f.geometry, online_settings);
   const WheelRailContactModel& blended = *f.contact;
   double largest_single_step = 0.0, largest_blended_step = 0.0, largest_weight = 0.0;

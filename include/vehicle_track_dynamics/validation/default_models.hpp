@@ -14,8 +14,11 @@ struct DefaultModels {
   VehicleModel vehicle;
   TrackModel track;
   WheelRailGeometry geometry;
-  /// Loads config/ under `package_dir`; the geometry is tabulated.
+  ContactTable table;  ///< of `geometry`, so DefaultModels is neither copied nor moved
+  /// Loads config/ under `package_dir`.
   explicit DefaultModels(const std::string& package_dir);
+  DefaultModels(const DefaultModels&) = delete;
+  DefaultModels& operator=(const DefaultModels&) = delete;
 };
 
 }  // namespace vtd

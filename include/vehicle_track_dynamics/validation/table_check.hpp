@@ -2,7 +2,7 @@
 // run; shared by the test and the validation report.
 #pragma once
 
-#include "vehicle_track_dynamics/core/contact/contact_geometry.hpp"
+#include "vehicle_track_dynamics/core/contact/contact_table.hpp"
 
 namespace vtd::validation {
 
@@ -17,6 +17,6 @@ struct TableAgreement {
 
 /// Rigid contact from -12 to +12 mm, roll perturbed by -2 to +1.7 mrad, yaw 0 and 2 mrad,
 /// wheelset 40 um into the rails, rails displaced (0.2 mm, -0.6 mm) and rolled (-1 mrad).
-TableAgreement compareTableWithOnlineSearch(const WheelRailGeometry& geometry);
+TableAgreement compareTableWithOnlineSearch(const ContactTable& table);
 
 }  // namespace vtd::validation

@@ -43,11 +43,19 @@ WheelRailContactSettings wheelRailContactSettings(const TrackParameters& track) 
 }
 
 WheelRailContactModel::WheelRailContactModel(const VehicleModel& vehicle, const TrackModel& track,
+                                             const ContactTable& table,
+                                             const WheelRailContactSettings& settings)
+    : WheelRailContactModel(vehicle, track, table.geometry(), settings) {
+  table_ = &table;
+}
+
+WheelRailContactModel::WheelRailContactModel(const VehicleModel& vehicle, const TrackModel& track,
                                              const WheelRailGeometry& geometry,
                                              const WheelRailContactSettings& settings)
     : vehicle_(vehicle),
       track_(track),
       geometry_(geometry),
+      table_(nullptr),
       settings_(settings),
       fastsim_(settings.fastsim),
       hertz_constant_(hertzConstant(vehicle.parameters().nominal_wheel_radius_m)),
@@ -179,8 +187,8 @@ void WheelRailContactModel::wheelContact(WheelSide side, const WheelKinematics& 
                                          double reference_gap_m, double static_penetration_m,
                                          const WheelRailGeometry::PoseTrig& trig,
                                          WheelContact& c) const {
-  const ContactBranches branches = settings_.use_table
-                                       ? geometry_.lookupBranches(side, k.pose, k.rail, trig)
+  const ContactBranches branches = table_ != nullptr
+                                       ? table_->lookupBranches(side, k.pose, k.rail, trig)
                                        : geometry_.solveBranches(side, k.pose, k.rail);
   // Two nearly equal gap minima: the single-point contact would jump between them (a relay that
   // chatters at the step's frequency, docs/MODEL.md). Their forces are blended over epsilon.

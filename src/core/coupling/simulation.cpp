@@ -13,13 +13,11 @@
 namespace vtd {
 namespace {
 
-WheelRailGeometry tabulatedGeometry(const Scenario& scenario, const VehicleModel& vehicle,
-                                    const TrackModel& track) {
-  WheelRailGeometry geometry(Profile::load(scenario.wheel_profile_file, ProfileKind::kWheel),
-                             Profile::load(scenario.rail_profile_file, ProfileKind::kRail),
-                             wheelRailPairSettings(vehicle.parameters(), track.parameters()));
-  geometry.tabulateCached(defaultTableCacheDirectory());
-  return geometry;
+WheelRailGeometry scenarioGeometry(const Scenario& scenario, const VehicleModel& vehicle,
+                                   const TrackModel& track) {
+  return WheelRailGeometry(Profile::load(scenario.wheel_profile_file, ProfileKind::kWheel),
+                           Profile::load(scenario.rail_profile_file, ProfileKind::kRail),
+                           wheelRailPairSettings(vehicle.parameters(), track.parameters()));
 }
 
 /// Names of the force channels, for the iteration's error message.
@@ -56,7 +54,8 @@ std::string channelName(int channel) {
 ScenarioModels::ScenarioModels(const Scenario& scenario)
     : vehicle(loadVehicleParameters(scenario.vehicle_file)),
       track(loadTrackParameters(scenario.track_file)),
-      geometry(tabulatedGeometry(scenario, vehicle, track)),
+      geometry(scenarioGeometry(scenario, vehicle, track)),
+      table(ContactTable::cached(geometry, defaultTableCacheDirectory())),
       irregularity(buildIrregularity(scenario)) {}
 
 Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario)
@@ -64,7 +63,7 @@ Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario)
       scenario_(scenario),
       scheme_(integrationScheme(scenario, models)),
       iteration_(scenario.solver.coupling),
-      contact_(models.vehicle, models.track, models.geometry,
+      contact_(models.vehicle, models.track, models.table,
                wheelRailContactSettings(models.track.parameters())),
       stable_creep_damping_rate_per_s_(
           scenario.solver.integrator == IntegratorKind::kZhai && scenario.solver.stability_check

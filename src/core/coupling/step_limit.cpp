@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "vehicle_track_dynamics/core/contact/hertz_normal_force.hpp"
+#include "vehicle_track_dynamics/core/contact/rigid_wheelset_contact.hpp"
 #include "vehicle_track_dynamics/core/integration/zhai_integrator.hpp"
 
 namespace vtd {
@@ -50,7 +51,7 @@ StepLimits zhaiStepLimits(const VehicleModel& vehicle, const TrackModel& track,
   constexpr int kSteps = 40;
   for (int i = 0; i <= kSteps; ++i) {
     const double lateral = kLateralRangeM * (2.0 * i / kSteps - 1.0);
-    const RigidWheelsetContact rigid = geometry.solveRigid(lateral);
+    const RigidWheelsetContact rigid = solveRigidWheelset(geometry, lateral);
     for (const ContactGeometry* g : {&rigid.left, &rigid.right}) {
       if (!std::isfinite(g->vertical_gap_m) || !(g->normal.z() > 0.0)) continue;
       const double normal_force = load_factor * static_load / g->normal.z();

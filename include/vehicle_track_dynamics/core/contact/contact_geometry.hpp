@@ -90,19 +90,13 @@ struct ContactBranches {
   int count = 0;                          ///< 0 (no rail under the wheel), 1 or 2
 };
 
-/// Rigid contact of a whole wheelset on undisplaced rails: roll and vertical position such that
-/// both wheels touch (the classic contact-geometry pre-processing, used by the analysis tool).
-struct RigidWheelsetContact {
-  double lateral_m = 0.0;
-  double roll_rad = 0.0;
-  double vertical_m = 0.0;
-  ContactGeometry left, right;
-  double rollingRadiusDifference() const { return left.rolling_radius_m - right.rolling_radius_m; }
-};
-
-/// The contact-table cache: $VTD_CACHE_DIR if set (empty: no cache), else
-/// $XDG_CACHE_HOME/vehicle_track_dynamics, else $HOME/.cache/vehicle_track_dynamics.
-std::string defaultTableCacheDirectory();
+/// The right wheel's problem is the mirror image of a left wheel's: y, roll and yaw negated.
+WheelsetPose mirrored(WheelsetPose pose);
+RailPose mirrored(RailPose pose);
+/// Mirrors a left wheel's answer into the right wheel's (the y components).
+void mirror(ContactBranches& branches);
+/// True when every coordinate of both poses is finite.
+bool isFinite(const WheelsetPose& wheelset, const RailPose& rail);
 
 /// Geometry of one wheel/rail profile pair on a track. Immutable after construction.
 class WheelRailGeometry {
@@ -127,59 +121,76 @@ class WheelRailGeometry {
   ContactBranches solveBranches(WheelSide side, const WheelsetPose& wheelset,
                                 const RailPose& rail) const;
 
-  /// Fast path: a table over relative lateral displacement and roll, built by tabulate();
-  /// falls back to solve() where a branch's minimum leaves the bracket that its table corners
-  /// give. Yaw enters through the contact locus lead only (first order).
-  ContactGeometry lookup(WheelSide side, const WheelsetPose& wheelset, const RailPose& rail) const;
-  /// Both branches by the fast path; branch[0] is lookup()'s answer.
-  ContactBranches lookupBranches(WheelSide side, const WheelsetPose& wheelset,
-                                 const RailPose& rail) const;
+  /// solveBranches() with the second branch's window given (m); a negative one finds none.
+  ContactBranches solveBranches(WheelSide side, const WheelsetPose& wheelset, const RailPose& rail,
+                                double second_branch_window_m) const;
 
-  /// Builds the table for lookup(): lateral range +/- lateral_range_m with step lateral_step_m,
-  /// roll range +/- roll_range_rad with step roll_step_rad.
-  static constexpr double kTableLateralRangeM = 0.020, kTableLateralStepM = 1e-4;
-  static constexpr double kTableRollRangeRad = 0.008, kTableRollStepRad = 1.25e-4;
-  void tabulate(double lateral_range_m = kTableLateralRangeM,
-                double lateral_step_m = kTableLateralStepM,
-                double roll_range_rad = kTableRollRangeRad,
-                double roll_step_rad = kTableRollStepRad);
-  bool tabulated() const { return table_ != nullptr; }
+  /// A second gap minimum counts as a branch of its own at least this far along the wheel (m).
+  static constexpr double kBranchSeparationM = 3e-3;
+  /// The tolerance of the refinements of a branch's contact coordinate (m).
+  static constexpr double kBranchToleranceM = 1e-7;
+  /// The coarse sampling step of the contact locus along the wheel (m).
+  static constexpr double kCoarseStepM = 0.5e-3;
+  /// The wheel is searched over [wheelSearchStart(), wheelSearchEnd()] (profile coordinate, m):
+  /// from its field-side end to the flange tip.
+  double wheelSearchStart() const { return wheel_search_from_m_; }
+  double wheelSearchEnd() const { return wheel_search_to_m_; }
+  /// Identifies this build of the search, for caches of its results.
+  static const char* searchBuild();
 
-  /// Where tabulateCached() took its table from.
-  enum class TableSource { kBuilt, kCache };
-  /// tabulate() with its default ranges, through a cache in `directory`: the table is read from
-  /// contact_table_<key>.bin there when one for these inputs exists and checks out (the key
-  /// hashes the profiles' points, the pair settings, the ranges and this build of the search),
-  /// and is written there after it is built otherwise. An empty or unusable directory only
-  /// costs the build; the table is the same either way.
-  TableSource tabulateCached(const std::string& directory);
-
-  /// Both wheels in contact on undisplaced rails at lateral displacement y and yaw.
-  RigidWheelsetContact solveRigid(double lateral_m, double yaw_rad = 0.0) const;
-
-  /// Equivalent conicity by EN 15302: the kinematic (Klingel) motion
-  /// y'' = -dr(y) / (2 r0 e0) integrated along the track for amplitude A, its wavelength L, and
-  /// gamma_e = r0 e0 (2 pi / L)^2, with e0 half the distance of the centred contact points.
-  double equivalentConicity(double amplitude_m) const;
-
-  // For the contact model, which has the wheelset's trig already and passes it in.
   /// cos and sin of a wheelset pose's roll and yaw.
   struct PoseTrig {
     double cos_roll, sin_roll, cos_yaw, sin_yaw;
     static PoseTrig of(const WheelsetPose& pose);
   };
-  /// lookupBranches() with the trig of `wheelset` given (the unmirrored pose's, for either side).
-  ContactBranches lookupBranches(WheelSide side, const WheelsetPose& wheelset, const RailPose& rail,
-                                 const PoseTrig& trig) const;
 
  private:
-  struct Table;
-  /// solveBranches() with the second branch's window given; a negative one finds none.
-  ContactBranches solveBranches(WheelSide side, const WheelsetPose& wheelset, const RailPose& rail,
-                                double window) const;
+  // Axle direction and the two unit vectors normal to it (paper Eq. 20), for yaw then roll, and
+  // the wheelset centre; with the cosine and sine of the rail's roll, which every rail height
+  // of the search needs (computed once per wheel rather than per sample).
+  struct Axle {
+    Eigen::Vector3d axle, down, forward, centre;
+    double rail_cos, rail_sin;
+    double locus_n2;  // down_x^2 + forward_x^2, the same for every point of the locus
+    Axle(const WheelsetPose& pose, double nominal_radius, const RailPose& rail, const PoseTrig& t);
+  };
+
+ public:
+  /// The search's steps for one pose of a left wheel (a right wheel's is its mirror image), for
+  /// the contact table. u is the wheel profile coordinate (m).
+  class LeftWheelSearch {
+   public:
+    LeftWheelSearch(const WheelRailGeometry& geometry, const WheelsetPose& wheelset,
+                    const RailPose& rail, const PoseTrig& trig);
+    const WheelsetPose& wheelset() const { return wheelset_; }
+    /// cos and sin of the rail's roll.
+    double railCos() const { return axle_.rail_cos; }
+    double railSin() const { return axle_.rail_sin; }
+    /// The vertical gap at u (m; +inf off the rail); `wheel_at_u` is the wheel's sample at u.
+    double gap(double u) const;
+    double gap(double u, const ProfileSample& wheel_at_u) const;
+    /// Two Newton steps toward a minimum of the gap from a close start.
+    double newtonRefine(double u, const ProfileSample* wheel_at_u = nullptr) const;
+    /// Newton iterated from `start` to a minimum strictly inside [lo, hi], into u; false when it
+    /// does not converge there.
+    bool newtonMinimum(double start, double lo, double hi, double& u) const;
+    /// Minimum of the gap over [lo, hi] to `tolerance` (Brent).
+    double refine(double lo, double hi, double tolerance) const;
+    /// Lowest gap over [from, to]: samples at most `step` apart, then refine() at the lowest.
+    double scanRefine(double from, double to, double step) const;
+    /// The full geometry at u into `result`; `wheel_at_u`, if given, is the wheel's sample at u.
+    void evaluate(double u, const ProfileSample* wheel_at_u, ContactGeometry& result) const;
+
+   private:
+    const WheelRailGeometry& geometry_;
+    WheelsetPose wheelset_;
+    RailPose rail_;
+    Axle axle_;
+  };
+
+ private:
   ContactBranches solveLeftBranches(const WheelsetPose& wheelset, const RailPose& rail,
                                     double window) const;
-  struct Axle;  // axle direction and wheelset centre of one pose
   /// The geometry at wheel coordinate u, written into `result` (every field; no temporary);
   /// `wheel_at_u`, if given, is the wheel's sample at u.
   void evaluateLeft(double u, const Axle& axle, const RailPose& rail,
@@ -233,7 +244,6 @@ class WheelRailGeometry {
   // Canted rail profile relative to the twist centre: s toward the gauge side, h up.
   std::unique_ptr<Profile> canted_rail_;
   double wheel_search_from_m_ = 0.0, wheel_search_to_m_ = 0.0;
-  std::shared_ptr<const Table> table_;
 };
 
 }  // namespace vtd

@@ -8,6 +8,7 @@
 #include <array>
 
 #include "vehicle_track_dynamics/core/contact/contact_geometry.hpp"
+#include "vehicle_track_dynamics/core/contact/contact_table.hpp"
 #include "vehicle_track_dynamics/core/contact/fastsim.hpp"
 #include "vehicle_track_dynamics/core/contact/hertz_ellipse.hpp"
 #include "vehicle_track_dynamics/core/track/track_irregularity.hpp"
@@ -24,7 +25,6 @@ struct WheelRailContactSettings {
   double friction_coefficient = 0.35;
   ElasticMaterial material;  ///< wheel and rail steel
   FastsimSettings fastsim;
-  bool use_table = true;  ///< tabulated geometry (verified against the online search)
   /// epsilon (m): where the gap has two nearly equal minima, the second's forces get the weight
   /// 1 / (1 + exp((g_2 - g_1) / epsilon)) and the first's the rest; 0 keeps the lowest only.
   double branch_blend_gap_m = 0.5e-6;
@@ -66,13 +66,19 @@ WheelRailPairSettings wheelRailPairSettings(const VehicleParameters& vehicle,
 
 class WheelRailContactModel {
  public:
-  /// The geometry must outlive the model; it is tabulated by the caller if use_table is set.
+  /// The geometry by the contact table (verified against the online search), which must
+  /// outlive the model.
+  WheelRailContactModel(const VehicleModel& vehicle, const TrackModel& track,
+                        const ContactTable& table, const WheelRailContactSettings& settings);
+  /// The geometry by the online search alone; the geometry must outlive the model.
   WheelRailContactModel(const VehicleModel& vehicle, const TrackModel& track,
                         const WheelRailGeometry& geometry,
                         const WheelRailContactSettings& settings);
 
   const WheelRailContactSettings& settings() const { return settings_; }
   const WheelRailGeometry& geometry() const { return geometry_; }
+  /// The contact table the model looks up, null when it uses the online search.
+  const ContactTable* table() const { return table_; }
 
   /// Fixes the reference of the normal compression (Eq. 23's Delta Z(0)): in the given state
   /// each wheel carries its static load. Call with the initial (equilibrium) state. Throws
@@ -167,6 +173,7 @@ class WheelRailContactModel {
   const VehicleModel& vehicle_;
   const TrackModel& track_;
   const WheelRailGeometry& geometry_;
+  const ContactTable* table_;  // null: the online search
   WheelRailContactSettings settings_;
   HertzEllipseSolver hertz_;
   Fastsim fastsim_;

@@ -43,13 +43,17 @@ constexpr double kMaxCreepGrowth = 100.0;
 /// "Q_1L_N"-style name of a channel, for messages.
 std::string channelName(int channel);
 
-/// The models a scenario names, built once: vehicle, track, tabulated geometry, irregularity.
+/// The models a scenario names, built once: vehicle, track, geometry and its contact table,
+/// irregularity. Not copied or moved: the table refers to the geometry.
 struct ScenarioModels {
   VehicleModel vehicle;
   TrackModel track;
   WheelRailGeometry geometry;
+  ContactTable table;
   TrackIrregularity irregularity;
   explicit ScenarioModels(const Scenario& scenario);
+  ScenarioModels(const ScenarioModels&) = delete;
+  ScenarioModels& operator=(const ScenarioModels&) = delete;
 };
 
 /// Full state of the coupled run.
