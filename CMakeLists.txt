@@ -131,6 +131,9 @@ target_compile_definitions(vehicle_track_dynamics_simulate PRIVATE
   VTD_PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_executable(simulate src/tools/simulate_main.cpp)
 target_link_libraries(simulate vehicle_track_dynamics_simulate)
+# Writes the CSV column list that bag_to_csv reads (src/vehicle_track_dynamics/analysis/).
+add_executable(csv_columns src/tools/csv_columns_main.cpp)
+target_link_libraries(csv_columns vehicle_track_dynamics_simulate)
 
 # The ROS node, its launch files and rostests (cmake/ros_node.cmake).
 include(cmake/ros_node.cmake OPTIONAL)
@@ -142,7 +145,7 @@ target_link_libraries(validation_report vehicle_track_dynamics_validation)
 target_compile_definitions(validation_report PRIVATE VTD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 install(TARGETS vehicle_track_dynamics_core vehicle_track_dynamics_tools
-  vehicle_track_dynamics_ros vehicle_track_dynamics_simulate simulate
+  vehicle_track_dynamics_ros vehicle_track_dynamics_simulate simulate csv_columns
   vehicle_track_dynamics_validation validation_report wheel_rail_contact
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -197,4 +200,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_simulate_tool vehicle_track_dynamics_simulate
     nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(test_simulate_tool PRIVATE ${VTD_TEST_DEFINES})
+  catkin_add_gtest(test_csv_columns test/core/test_csv_columns.cpp)
+  target_link_libraries(test_csv_columns vehicle_track_dynamics_simulate
+    nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(test_csv_columns PRIVATE ${VTD_TEST_DEFINES})
 endif()

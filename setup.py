@@ -7,4 +7,6 @@ from catkin_pkg.python_setup import generate_distutils_setup
 setup(**generate_distutils_setup(
     packages=['vehicle_track_dynamics', 'vehicle_track_dynamics.analysis'],
     package_dir={'': 'src'},
+    # simulate's CSV columns, which bag_to_csv reads (written by the csv_columns tool).
+    package_data={'vehicle_track_dynamics.analysis': ['csv_columns.json']},
 ))

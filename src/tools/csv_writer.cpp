@@ -6,6 +6,8 @@
 #include <functional>
 #include <utility>
 
+#include <nlohmann/json.hpp>
+
 #include "vehicle_track_dynamics/core/common/errors.hpp"
 
 namespace vtd {
@@ -83,7 +85,45 @@ const std::vector<Column>& columnTable() {
   return table;
 }
 
+/// The unit a column's name ends in; the table's names all follow `<quantity>_<unit>`.
+std::string unitOfColumn(const std::string& name) {
+  static const std::array<std::pair<const char*, const char*>, 5> suffixes = {
+      {{"_s", "s"}, {"_m", "m"}, {"_rad", "rad"}, {"_N", "N"}, {"_mps2", "m/s^2"}}};
+  for (const auto& [suffix, unit] : suffixes) {
+    const std::size_t n = std::strlen(suffix);
+    if (name.size() > n && name.compare(name.size() - n, n, suffix) == 0) return unit;
+  }
+  return "1";
+}
+
 }  // namespace
+
+std::vector<CsvColumnSpec> csvColumnSpecs() {
+  std::vector<CsvColumnSpec> specs;
+  for (const Column& column : columnTable()) {
+    specs.push_back({column.name, column.format, unitOfColumn(column.name)});
+  }
+  return specs;
+}
+
+std::string csvColumnsJson() {
+  std::string text =
+      "{\n"
+      "  \"generated_by\": \"csv_columns (src/tools/csv_columns_main.cpp) from columnTable() in "
+      "src/tools/csv_writer.cpp; do not edit\",\n"
+      "  \"regenerate\": \"build/devel/lib/vehicle_track_dynamics/csv_columns > "
+      "src/vehicle_track_dynamics/analysis/csv_columns.json\",\n"
+      "  \"columns\": [\n";
+  const std::vector<CsvColumnSpec> specs = csvColumnSpecs();
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    nlohmann::ordered_json column;
+    column["name"] = specs[i].name;
+    column["format"] = specs[i].format;
+    column["unit"] = specs[i].unit;
+    text += "    " + column.dump() + (i + 1 < specs.size() ? ",\n" : "\n");
+  }
+  return text + "  ]\n}\n";
+}
 
 std::vector<std::string> SimulationCsvWriter::columns() {
   std::vector<std::string> names;

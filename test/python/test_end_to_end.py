@@ -37,16 +37,6 @@ def table_rows(markdown, first_header):
     raise AssertionError('no table starting with %r' % first_header)
 
 
-def simulate_columns():
-    """Column names of SimulationCsvWriter::columns(), read from the C++ source."""
-    names = ['time_s', 'distance_m']
-    for w in range(1, 5):
-        names += ['ws%d_%s' % (w, q) for q in ('y_m', 'z_m', 'roll_rad', 'yaw_rad')]
-    for prefix, unit in (('Q_', 'N'), ('P_', 'N'), ('rail_y_', 'm'), ('rail_z_', 'm')):
-        names += ['%s%d%s_%s' % (prefix, w, s, unit) for w in range(1, 5) for s in 'LR']
-    return names + ['carbody_ay_mps2', 'carbody_az_mps2', 'iterations', 'residual']
-
-
 @unittest.skipIf(SIMULATE is None, SKIP)
 class EndToEndTest(unittest.TestCase):
     @classmethod
@@ -78,7 +68,7 @@ class EndToEndTest(unittest.TestCase):
         with open(os.path.join(self.report_dir, 'report.html')) as f:
             html = f.read()
         self.assertIn('<table>', html)
-        self.assertIn('<img src="fig_safety.png"', html)
+        self.assertRegex(html, r'<img [^>]*src="fig_safety.png"')
 
     def test_report_numbers_match_module(self):
         with open(os.path.join(self.report_dir, 'report.md')) as f:
@@ -110,9 +100,10 @@ class EndToEndTest(unittest.TestCase):
             ours = list(csv.DictReader(f))
         with open(self.csv) as f:
             theirs = list(csv.DictReader(f))
-        self.assertEqual(list(ours[0].keys()), simulate_columns())
-        for name in simulate_columns():
-            self.assertIn(name, theirs[0])  # same names as simulate --csv
+        # simulate's columns in its order, less the first guesses that bags do not hold.
+        expected = [n for n in theirs[0] if not n.startswith(('start_Q_', 'start_P_'))]
+        self.assertEqual(len(expected), len(theirs[0]) - 16)
+        self.assertEqual(list(ours[0].keys()), expected)
         self.assertEqual(len(ours), len(theirs))
         for a, b in zip(ours, theirs):
             for name in a:

@@ -11,6 +11,20 @@
 
 namespace vtd {
 
+/// One column of simulate's CSV as other tools see it: name, printf format of its value, unit.
+struct CsvColumnSpec {
+  std::string name;
+  std::string format;
+  std::string unit;  ///< SI unit from the name's suffix (`_N`: N, `_mps2`: m/s^2); "1" if none
+};
+
+/// The columns of SimulationCsvWriter in order, from the table that writes them.
+std::vector<CsvColumnSpec> csvColumnSpecs();
+
+/// csvColumnSpecs() as the JSON text checked in as
+/// src/vehicle_track_dynamics/analysis/csv_columns.json (read by bag_to_csv), one column a line.
+std::string csvColumnsJson();
+
 class SimulationCsvWriter {
  public:
   /// Opens `path` and writes the header; throws vtd::Error naming the path if it cannot.
