@@ -126,13 +126,14 @@ target_link_libraries(vehicle_track_dynamics_ros PUBLIC vehicle_track_dynamics_c
 add_dependencies(vehicle_track_dynamics_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 # The offline front end: scenario in, CSV, summary JSON and bag out; no ROS master needed.
+# ROS-free: the bag is an OutputSink of the ROS layer, which simulate's main() passes in.
 add_library(vehicle_track_dynamics_simulate src/tools/simulate_tool.cpp src/tools/csv_writer.cpp)
-target_link_libraries(vehicle_track_dynamics_simulate PUBLIC vehicle_track_dynamics_ros
+target_link_libraries(vehicle_track_dynamics_simulate PUBLIC vehicle_track_dynamics_core
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(vehicle_track_dynamics_simulate PRIVATE
   VTD_PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_executable(simulate src/tools/simulate_main.cpp)
-target_link_libraries(simulate vehicle_track_dynamics_simulate)
+target_link_libraries(simulate vehicle_track_dynamics_simulate vehicle_track_dynamics_ros)
 # Writes the CSV column list that bag_to_csv reads (src/vehicle_track_dynamics/analysis/).
 add_executable(csv_columns src/tools/csv_columns_main.cpp)
 target_link_libraries(csv_columns vehicle_track_dynamics_simulate)
@@ -200,7 +201,7 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   catkin_add_gtest(test_simulate_tool test/core/test_simulate_tool.cpp)
   target_link_libraries(test_simulate_tool vehicle_track_dynamics_simulate
-    nlohmann_json::nlohmann_json GTest::gtest_main)
+    vehicle_track_dynamics_ros nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(test_simulate_tool PRIVATE ${VTD_TEST_DEFINES})
   catkin_add_gtest(test_csv_columns test/core/test_csv_columns.cpp)
   target_link_libraries(test_csv_columns vehicle_track_dynamics_simulate

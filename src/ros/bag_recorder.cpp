@@ -31,11 +31,12 @@ BagRecorder::~BagRecorder() {
 }
 
 void BagRecorder::write(const Simulation& simulation, const SimulationState& state,
-                        double real_time_factor, double steps_per_second) {
+                        const Pace& pace) {
   ros_conversions::toMessage(simulation, state, wheelsets_);
   ros_conversions::toMessage(simulation, state, contacts_);
   ros_conversions::toMessage(simulation, state, vehicle_);
-  ros_conversions::toMessage(simulation, state, real_time_factor, steps_per_second, solver_);
+  ros_conversions::toMessage(simulation, state, pace.real_time_factor, pace.steps_per_second,
+                             solver_);
   write(wheelsets_, contacts_, vehicle_, solver_);
 }
 
@@ -60,6 +61,13 @@ void BagRecorder::close() {
   if (!open_) return;
   open_ = false;
   bag_.close();
+}
+
+std::unique_ptr<OutputSink> openBagSink(const std::string& path, bool lz4) {
+  BagRecorder::Options options;
+  options.path = path;
+  options.lz4 = lz4;
+  return std::make_unique<BagRecorder>(options);
 }
 
 }  // namespace vtd

@@ -19,7 +19,6 @@
 
 #include "vehicle_track_dynamics/core/common/errors.hpp"
 #include "vehicle_track_dynamics/core/coupling/simulation.hpp"
-#include "vehicle_track_dynamics/ros/bag_recorder.hpp"
 #include "vehicle_track_dynamics/tools/csv_writer.hpp"
 
 namespace vtd::tools {
@@ -171,7 +170,8 @@ class Progress {
 
 }  // namespace
 
-int runSimulateTool(int argc, char** argv, std::ostream& out, std::ostream& err) {
+int runSimulateTool(int argc, char** argv, std::ostream& out, std::ostream& err,
+                    const SimulateSinks& sinks) {
   Options options;
   bool help = false;
   const std::string usage_error = parse(argc, argv, options, help);
@@ -187,18 +187,16 @@ int runSimulateTool(int argc, char** argv, std::ostream& out, std::ostream& err)
   std::optional<Scenario> scenario;
   std::unique_ptr<ScenarioModels> models;
   std::unique_ptr<Simulation> simulation;
-  std::unique_ptr<SimulationCsvWriter> csv;
-  std::unique_ptr<BagRecorder> bag;
+  // Closed in order on every path after the run; a failing close is reported.
+  std::vector<std::unique_ptr<OutputSink>> outputs;
   try {
     scenario = loadScenario(options.scenario, options.overrides);
     models = std::make_unique<ScenarioModels>(*scenario);
     simulation = std::make_unique<Simulation>(*models, *scenario);
-    if (!options.csv.empty()) csv = std::make_unique<SimulationCsvWriter>(options.csv);
+    if (!options.csv.empty()) outputs.push_back(std::make_unique<SimulationCsvWriter>(options.csv));
     if (!options.bag.empty()) {
-      BagRecorder::Options bag_options;
-      bag_options.path = options.bag;
-      bag_options.lz4 = options.lz4;
-      bag = std::make_unique<BagRecorder>(bag_options);
+      if (!sinks.open_bag) throw ConfigError({"--bag: this build of simulate writes no bags"});
+      outputs.push_back(sinks.open_bag(options.bag, options.lz4));
     }
   } catch (const ConfigError& e) {
     err << "simulate: invalid input:\n" << e.what() << "\n";
@@ -236,11 +234,9 @@ int runSimulateTool(int argc, char** argv, std::ostream& out, std::ostream& err)
       stats.add(*simulation, state);
       if (n % decimation == 0) {
         const double wall_s = wall();
-        if (csv) csv->write(*simulation, state);
-        if (bag) {
-          bag->write(*simulation, state, state.vehicle.time_s / std::max(wall_s, 1e-9),
-                     static_cast<double>(n) / std::max(wall_s, 1e-9));
-        }
+        const OutputSink::Pace pace{state.vehicle.time_s / std::max(wall_s, 1e-9),
+                                    static_cast<double>(n) / std::max(wall_s, 1e-9)};
+        for (const auto& output : outputs) output->write(*simulation, state, pace);
         progress.update(state.vehicle.time_s, wall_s);
       }
     }
@@ -260,12 +256,13 @@ int runSimulateTool(int argc, char** argv, std::ostream& out, std::ostream& err)
   std::signal(SIGTERM, SIG_DFL);
 
   // Close the outputs on every path; a failing close is an error of its own.
-  try {
-    if (csv) csv->close();
-    if (bag) bag->close();
-  } catch (const Error& e) {
-    err << "simulate: " << e.what() << "\n";
-    if (exit_code == kExitOk) exit_code = kExitFailed;
+  for (const auto& output : outputs) {
+    try {
+      output->close();
+    } catch (const Error& e) {
+      err << "simulate: " << e.what() << "\n";
+      if (exit_code == kExitOk) exit_code = kExitFailed;
+    }
   }
   if (!outcome.error.empty()) err << "simulate: " << outcome.error << "\n";
   if (exit_code == kExitInterrupted) err << "simulate: interrupted; outputs closed\n";

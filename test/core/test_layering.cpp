@@ -152,6 +152,34 @@ TEST(Layering, EveryIncludeFollowsItsFoldersRule) {
   for (const std::string& v : found) ADD_FAILURE() << v;
 }
 
+// The offline front end and its CSV writer hold outputs as OutputSinks and link no ROS: their
+// includes are the tools rule without the ROS layer, the messages or any ROS package's header.
+TEST(Layering, SimulateIsRosFree) {
+  static const std::regex ros_header(R"(^\s*#\s*include\s*[<"](ros|rosbag|roscpp|std_msgs)/)");
+  const std::set<std::string> allowed = join(allCore(), {"validation", "tools"});
+  int checked = 0;
+  for (const char* name : {"src/tools/simulate_tool.cpp", "src/tools/csv_writer.cpp",
+                           "include/vehicle_track_dynamics/tools/simulate_tool.hpp",
+                           "include/vehicle_track_dynamics/tools/csv_writer.hpp"}) {
+    const std::string text = read(fs::path(VTD_SOURCE_DIR) / name);
+    ASSERT_FALSE(text.empty()) << name;
+    ++checked;
+    std::istringstream lines(text);
+    std::string line;
+    static const std::regex include(R"(^\s*#\s*include\s*[<"]([^>"]+)[>"])");
+    for (int number = 1; std::getline(lines, line); ++number) {
+      std::smatch match;
+      if (!std::regex_search(line, match, include)) continue;
+      const std::string target = targetOf(match[1]);
+      EXPECT_TRUE(target.empty() || allowed.count(target) == 1)
+          << name << ":" << number << ": includes " << match[1] << " (" << target << ")";
+      EXPECT_FALSE(std::regex_search(line, ros_header))
+          << name << ":" << number << ": includes the ROS header " << match[1];
+    }
+  }
+  EXPECT_EQ(checked, 4);
+}
+
 TEST(Layering, TheCoreIsSplitByDomainWithoutFriends) {
   static const std::regex friend_declaration(R"(^\s*friend\s+(class|struct)\b)");
   for (const fs::path& path : sources()) {

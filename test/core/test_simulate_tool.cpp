@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "vehicle_track_dynamics/ros/bag_recorder.hpp"
 #include "vehicle_track_dynamics/tools/csv_writer.hpp"
 #include "vehicle_track_dynamics/tools/simulate_tool.hpp"
 
@@ -27,12 +28,15 @@ struct ToolRun {
   std::string out, err;
 };
 
-ToolRun simulate(std::vector<std::string> args) {
+/// simulate as its main() runs it, with the ROS layer's bag sink; `sinks` replaces them.
+ToolRun simulate(std::vector<std::string> args,
+                 const tools::SimulateSinks& sinks = {vtd::openBagSink}) {
   args.insert(args.begin(), "simulate");
   std::vector<char*> argv;
   for (std::string& arg : args) argv.push_back(arg.data());
   std::ostringstream out, err;
-  const int code = tools::runSimulateTool(static_cast<int>(argv.size()), argv.data(), out, err);
+  const int code =
+      tools::runSimulateTool(static_cast<int>(argv.size()), argv.data(), out, err, sinks);
   return {code, out.str(), err.str()};
 }
 
@@ -68,6 +72,11 @@ TEST(SimulateTool, BadArgumentsAndBadScenariosExitTwo) {
             std::string::npos)
       << run.err;
   EXPECT_EQ(simulate({"--help"}).exit_code, 0);
+  // Without the ROS layer's sink a bag is bad input, found before the run starts.
+  run = simulate({"--scenario", kScenario, "--bag", "/tmp/never_written.bag", "--quiet"}, {});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--bag: this build of simulate writes no bags"), std::string::npos)
+      << run.err;
 }
 
 TEST(SimulateTool, ShortScenarioWritesCsvSummaryAndBag) {

@@ -5,8 +5,10 @@
 
 #include <rosbag/bag.h>
 
+#include <memory>
 #include <string>
 
+#include "vehicle_track_dynamics/core/coupling/output_sink.hpp"
 #include "vehicle_track_dynamics/ros/message_conversions.hpp"
 
 namespace vtd {
@@ -20,7 +22,7 @@ constexpr const char* kSolver = "solver";
 constexpr const char* kDefaultNamespace = "/vehicle_track";
 }  // namespace topics
 
-class BagRecorder {
+class BagRecorder final : public OutputSink {
  public:
   struct Options {
     std::string path;
@@ -30,13 +32,12 @@ class BagRecorder {
 
   /// Opens the bag for writing; throws vtd::Error naming the path if it cannot.
   explicit BagRecorder(const Options& options);
-  ~BagRecorder();
+  ~BagRecorder() override;
   BagRecorder(const BagRecorder&) = delete;
   BagRecorder& operator=(const BagRecorder&) = delete;
 
   /// One sample: the four messages at the state's simulation time.
-  void write(const Simulation& simulation, const SimulationState& state, double real_time_factor,
-             double steps_per_second);
+  void write(const Simulation& simulation, const SimulationState& state, const Pace& pace) override;
   /// Writes already converted messages (the node's recording thread).
   void write(const vehicle_track_dynamics::WheelsetStates& wheelsets,
              const vehicle_track_dynamics::WheelRailContacts& contacts,
@@ -44,7 +45,7 @@ class BagRecorder {
              const vehicle_track_dynamics::SolverStatus& solver);
 
   /// Closes and indexes the bag; idempotent.
-  void close();
+  void close() override;
   long samples() const { return samples_; }
   const std::string& path() const { return options_.path; }
 
@@ -59,5 +60,9 @@ class BagRecorder {
   vehicle_track_dynamics::VehicleState vehicle_;
   vehicle_track_dynamics::SolverStatus solver_;
 };
+
+/// A BagRecorder at `path` as an output sink (LZ4 chunks if `lz4`), for the front ends that hold
+/// sinks only.
+std::unique_ptr<OutputSink> openBagSink(const std::string& path, bool lz4);
 
 }  // namespace vtd

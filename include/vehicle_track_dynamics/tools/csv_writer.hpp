@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "vehicle_track_dynamics/core/coupling/output_sink.hpp"
 #include "vehicle_track_dynamics/core/coupling/simulation.hpp"
 
 namespace vtd {
@@ -25,19 +26,23 @@ std::vector<CsvColumnSpec> csvColumnSpecs();
 /// src/vehicle_track_dynamics/analysis/csv_columns.json (read by bag_to_csv), one column a line.
 std::string csvColumnsJson();
 
-class SimulationCsvWriter {
+class SimulationCsvWriter final : public OutputSink {
  public:
   /// Opens `path` and writes the header; throws vtd::Error naming the path if it cannot.
   explicit SimulationCsvWriter(const std::string& path);
-  ~SimulationCsvWriter();
+  ~SimulationCsvWriter() override;
   SimulationCsvWriter(const SimulationCsvWriter&) = delete;
   SimulationCsvWriter& operator=(const SimulationCsvWriter&) = delete;
 
   static std::vector<std::string> columns();
 
   void write(const Simulation& simulation, const SimulationState& state);
+  /// write() (the CSV has no pace columns).
+  void write(const Simulation& simulation, const SimulationState& state, const Pace&) override {
+    write(simulation, state);
+  }
   /// Flushes and closes; idempotent. Throws vtd::Error if the data could not be written.
-  void close();
+  void close() override;
 
  private:
   std::string path_;
