@@ -37,6 +37,7 @@ find_package(catkin REQUIRED COMPONENTS roscpp rosbag std_msgs geometry_msgs std
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 2 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(benchmark QUIET)
 
@@ -106,9 +107,11 @@ add_library(vehicle_track_dynamics_validation
   src/validation/table_check.cpp)
 target_link_libraries(vehicle_track_dynamics_validation PUBLIC vehicle_track_dynamics_core)
 
+# The tools' command lines (CLI11, src/tools/command_line.cpp) and the contact tool.
 add_library(vehicle_track_dynamics_tools
+  src/tools/command_line.cpp
   src/tools/wheel_rail_contact_tool.cpp)
-target_link_libraries(vehicle_track_dynamics_tools PUBLIC vehicle_track_dynamics_core)
+target_link_libraries(vehicle_track_dynamics_tools PUBLIC vehicle_track_dynamics_core CLI11::CLI11)
 target_compile_definitions(vehicle_track_dynamics_tools PRIVATE
   VTD_PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_executable(wheel_rail_contact src/tools/wheel_rail_contact_main.cpp)
@@ -126,7 +129,7 @@ add_dependencies(vehicle_track_dynamics_ros ${PROJECT_NAME}_generate_messages_cp
 # The offline front end: scenario in, CSV, summary JSON and bag out; no ROS master needed.
 add_library(vehicle_track_dynamics_simulate src/tools/simulate_tool.cpp src/tools/csv_writer.cpp)
 target_link_libraries(vehicle_track_dynamics_simulate PUBLIC vehicle_track_dynamics_ros
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE vehicle_track_dynamics_tools nlohmann_json::nlohmann_json)
 target_compile_definitions(vehicle_track_dynamics_simulate PRIVATE
   VTD_PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_executable(simulate src/tools/simulate_main.cpp)
@@ -138,7 +141,8 @@ include(cmake/ros_node.cmake OPTIONAL)
 include(cmake/analysis.cmake OPTIONAL)
 
 add_executable(validation_report src/tools/validation_report_main.cpp src/tools/validation_report.cpp)
-target_link_libraries(validation_report vehicle_track_dynamics_validation)
+target_link_libraries(validation_report vehicle_track_dynamics_validation
+  vehicle_track_dynamics_tools)
 target_compile_definitions(validation_report PRIVATE VTD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 install(TARGETS vehicle_track_dynamics_core vehicle_track_dynamics_tools
@@ -184,6 +188,7 @@ if(CATKIN_ENABLE_TESTING)
       test_wheel_rail_contact
       test_fastsim
       test_wheel_rail_contact_tool
+      test_command_line
       test_track_irregularity
       test_force_predictor
       test_coupling_iteration

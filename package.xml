@@ -25,6 +25,7 @@
   <build_export_depend>eigen</build_export_depend>
   <depend>yaml-cpp</depend>
   <build_depend>nlohmann-json-dev</build_depend>
+  <build_depend>libcli11-dev</build_depend>
 
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

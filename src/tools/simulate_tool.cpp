@@ -20,6 +20,7 @@
 #include "vehicle_track_dynamics/core/common/errors.hpp"
 #include "vehicle_track_dynamics/core/coupling/simulation.hpp"
 #include "vehicle_track_dynamics/ros/bag_recorder.hpp"
+#include "vehicle_track_dynamics/tools/command_line.hpp"
 #include "vehicle_track_dynamics/tools/csv_writer.hpp"
 
 namespace vtd::tools {
@@ -37,49 +38,38 @@ struct Options {
   bool quiet = false;
 };
 
-const char* const kUsage =
-    "usage: simulate --scenario FILE [--set key=value]... [--bag FILE] [--lz4] [--csv FILE]\n"
-    "                [--summary FILE] [--quiet]\n"
-    "  --set key=value  overrides a scenario key by its dotted path (repeatable),\n"
-    "                   e.g. --set solver.method=wlse --set speed_kmh=200\n"
-    "  --bag FILE       writes the package's messages to a rosbag (--lz4 compresses it)\n"
-    "  --csv FILE       writes one row per output sample (output.rate_hz)\n"
-    "  --summary FILE   writes the summary JSON there instead of to stdout\n"
-    "exit codes: 0 ok, 2 bad input, 3 diverged or not converged, 130 interrupted\n";
-
-/// Parses the command line; returns the error text, empty on success.
-std::string parse(int argc, char** argv, Options& options, bool& help) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&](std::string& into) {
-      if (i + 1 >= argc) return false;
-      into = argv[++i];
-      return true;
-    };
-    if (arg == "--help" || arg == "-h") {
-      help = true;
-    } else if (arg == "--quiet") {
-      options.quiet = true;
-    } else if (arg == "--lz4") {
-      options.lz4 = true;
-    } else if (arg == "--scenario") {
-      if (!value(options.scenario)) return "--scenario needs a file";
-    } else if (arg == "--set") {
-      std::string assignment;
-      if (!value(assignment)) return "--set needs key=value";
-      options.overrides.push_back(assignment);
-    } else if (arg == "--bag") {
-      if (!value(options.bag)) return "--bag needs a file";
-    } else if (arg == "--csv") {
-      if (!value(options.csv)) return "--csv needs a file";
-    } else if (arg == "--summary") {
-      if (!value(options.summary)) return "--summary needs a file";
-    } else {
-      return "unknown argument '" + arg + "'";
-    }
-  }
-  if (!help && options.scenario.empty()) return "--scenario is required";
-  return "";
+/// The command line: every option with its type, default and what it does. Parsing fills
+/// `options`.
+void declareCommandLine(CLI::App& app, Options& options) {
+  useToolConventions(app);
+  CLI::Option* scenario =
+      app.add_option("--scenario", options.scenario, "scenario YAML (config/scenarios/); required")
+          ->check(CLI::ExistingFile);
+  // Required, but checked after parsing: CLI11 checks required options before unknown ones, and
+  // `simulate --frobnicate` should name --frobnicate.
+  app.callback([scenario] {
+    if (scenario->count() == 0) throw CLI::RequiredError("--scenario");
+  });
+  app.add_option("--set", options.overrides,
+                 "overrides a scenario key by its dotted path (repeatable), e.g.\n"
+                 "--set solver.method=wlse --set speed_kmh=200")
+      ->type_name("KEY=VALUE")
+      ->expected(1)
+      ->allow_extra_args(false)  // one assignment per --set: `--set a=1 b=2` is an error
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--bag", options.bag,
+                 "writes the package's messages to a rosbag (--lz4 compresses it)")
+      ->type_name("FILE")
+      ->check(kNonEmpty);
+  addFlag(app, "--lz4", options.lz4, "compresses the bag with LZ4");
+  app.add_option("--csv", options.csv, "writes one row per output sample (output.rate_hz)")
+      ->type_name("FILE")
+      ->check(kNonEmpty);
+  app.add_option("--summary", options.summary, "writes the summary JSON there instead of to stdout")
+      ->type_name("FILE")
+      ->check(kNonEmpty);
+  addFlag(app, "--quiet", options.quiet, "no progress line on stderr");
+  app.footer("exit codes: 0 ok, 2 bad input, 3 diverged or not converged, 130 interrupted");
 }
 
 /// A number for the summary: null where it is not finite (JSON has no NaN or Inf).
@@ -173,16 +163,10 @@ class Progress {
 
 int runSimulateTool(int argc, char** argv, std::ostream& out, std::ostream& err) {
   Options options;
-  bool help = false;
-  const std::string usage_error = parse(argc, argv, options, help);
-  if (help) {
-    out << kUsage;
-    return kExitOk;
-  }
-  if (!usage_error.empty()) {
-    err << "simulate: " << usage_error << "\n" << kUsage;
-    return kExitBadInput;
-  }
+  CLI::App app("Runs a scenario offline (no ROS master) and writes CSV, summary JSON and a bag.",
+               "simulate");
+  declareCommandLine(app, options);
+  if (const std::optional<int> code = parseCommandLine(app, argc, argv, out, err)) return *code;
 
   std::optional<Scenario> scenario;
   std::unique_ptr<ScenarioModels> models;

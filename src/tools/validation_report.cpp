@@ -6,11 +6,14 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/common/exit_code.hpp"
 #include "vehicle_track_dynamics/core/coupling/simulation.hpp"
 #include "vehicle_track_dynamics/core/coupling/step_limit.hpp"
+#include "vehicle_track_dynamics/tools/command_line.hpp"
 #include "vehicle_track_dynamics/validation/default_models.hpp"
 #include "vehicle_track_dynamics/validation/discrete_support_beam.hpp"
 #include "vehicle_track_dynamics/validation/fastsim_study.hpp"
@@ -356,17 +359,16 @@ void coupledSection() {
 int runValidationReport(int argc, char** argv) {
   std::string csv_dir;
   bool parameters = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string argument = argv[i];
-    if (argument == "--csv-dir" && i + 1 < argc) {
-      csv_dir = argv[++i];
-    } else if (argument == "--parameters") {
-      parameters = true;
-    } else {
-      std::cerr << "validation_report: unknown argument '" << argument
-                << "'\nusage: validation_report [--csv-dir DIR] [--parameters]\n";
-      return 2;
-    }
+  CLI::App app(
+      "Recomputes every foundation check and prints docs/VALIDATION.md (markdown on stdout).",
+      "validation_report");
+  useToolConventions(app);
+  app.add_option("--csv-dir", csv_dir, "also writes the data behind the figures to this directory")
+      ->check(CLI::ExistingDirectory);
+  addFlag(app, "--parameters", parameters,
+          "prints the parameter reference (docs/PARAMETERS.md) instead");
+  if (const std::optional<int> code = parseCommandLine(app, argc, argv, std::cout, std::cerr)) {
+    return *code;
   }
   try {
     if (parameters) {
@@ -381,7 +383,7 @@ int runValidationReport(int argc, char** argv) {
              "numbers in the unit their name ends with (`speed_kmh: 200`). `simulate --set "
              "key=value` and the node's private parameters override them.\n\n"
           << scenarioParametersMarkdown();
-      return 0;
+      return kExitOk;
     }
     const DefaultModels models(VTD_SOURCE_DIR);
     integratorSection();
@@ -390,10 +392,10 @@ int runValidationReport(int argc, char** argv) {
     contactSection(models, csv_dir);
     std::cout << validation::fastsimConvergenceMarkdown() << "\n";
     coupledSection();
-    return 0;
+    return kExitOk;
   } catch (const Error& error) {
     std::cerr << "validation_report: " << error.what() << "\n";
-    return 2;
+    return kExitBadInput;
   }
 }
 

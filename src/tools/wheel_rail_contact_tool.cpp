@@ -2,13 +2,10 @@
 
 #include <Eigen/Core>
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
-#include <map>
-#include <stdexcept>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -23,6 +20,7 @@
 #include "vehicle_track_dynamics/core/track/track_parameters.hpp"
 #include "vehicle_track_dynamics/core/vehicle/vehicle_model.hpp"
 #include "vehicle_track_dynamics/core/vehicle/vehicle_parameters.hpp"
+#include "vehicle_track_dynamics/tools/command_line.hpp"
 
 // The package's source directory (set by the CMake); the default profiles live under it.
 #ifndef VTD_PACKAGE_DIR
@@ -65,150 +63,31 @@ struct Options {
   double friction_coefficient = 0.35;
 };
 
-/// A bad command line: the message names the option and the value.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// One command-line option: its target in Options, the text for --help and, for numbers, the
-/// valid range (lower bound open or closed, upper bound closed).
-struct OptionSpec {
-  const char* name;
-  const char* metavar;  // nullptr for a flag
-  const char* help;
-  double* number = nullptr;
-  std::string* text = nullptr;
-  bool* flag = nullptr;
-  double lower = 0.0;
-  bool lower_open = false;
-  double upper = 0.0;
-};
-
-OptionSpec numberOption(const char* name, const char* metavar, const char* help, double& target,
-                        double lower, bool lower_open, double upper) {
-  OptionSpec spec{name, metavar, help};
-  spec.number = &target;
-  spec.lower = lower;
-  spec.lower_open = lower_open;
-  spec.upper = upper;
-  return spec;
-}
-
-OptionSpec textOption(const char* name, const char* metavar, const char* help,
-                      std::string& target) {
-  OptionSpec spec{name, metavar, help};
-  spec.text = &target;
-  return spec;
-}
-
-OptionSpec flagOption(const char* name, const char* help, bool& target) {
-  OptionSpec spec{name, nullptr, help};
-  spec.flag = &target;
-  return spec;
-}
-
-std::vector<OptionSpec> commonOptions(Options& o) {
-  return {
-      textOption("--wheel", "FILE", "wheel profile CSV", o.wheel_file),
-      textOption("--rail", "FILE", "rail profile CSV (un-canted)", o.rail_file),
-      numberOption("--gauge", "M", "track gauge, measured 14 mm below the rail top (m)", o.gauge_m,
-                   0.5, true, 2.5),
-      numberOption("--back-to-back", "M", "distance between the flange backs (m)", o.back_to_back_m,
-                   0.4, true, 2.5),
-      numberOption("--r0", "M", "nominal rolling radius at the taping line (m)",
-                   o.nominal_wheel_radius_m, 0.1, true, 1.0),
-      numberOption("--cant", "SLOPE", "rail inclination as a slope (1:40 = 0.025)",
-                   o.rail_inclination, -0.1, false, 0.1),
-      numberOption("--twist-centre-depth", "M",
-                   "depth of the rail's twist centre below its top (m)",
-                   o.rail_twist_centre_depth_m, 0.0, true, 0.3),
-      textOption("--output", "FILE", "write the output to FILE (default: stdout)", o.output_file),
-      flagOption("--pretty", "aligned table instead of CSV", o.pretty),
-  };
-}
-
-std::vector<OptionSpec> geometryOptions(Options& o) {
-  return {
-      numberOption("--y-max", "M", "largest lateral wheelset displacement of the sweep (m)",
-                   o.lateral_range_m, 0.0, false, 0.03),
-      numberOption("--y-step", "M", "step of the lateral displacement (m)", o.lateral_step_m, 0.0,
-                   true, 0.03),
-      flagOption("--conicity", "print the equivalent conicity (EN 15302) for amplitudes 1..10 mm",
-                 o.conicity),
-  };
-}
-
-std::vector<OptionSpec> quasistaticOptions(Options& o) {
-  return {
-      numberOption("--y", "M", "lateral wheelset displacement, positive to the left (m)",
-                   o.lateral_m, -0.03, false, 0.03),
-      numberOption("--yaw", "RAD", "wheelset yaw angle (rad)", o.yaw_rad, -0.05, false, 0.05),
-      numberOption("--load", "N", "vertical load per wheel (N)", o.wheel_load_n, 0.0, true, 1e6),
-      numberOption("--speed", "V", "running speed (m/s)", o.speed_mps, 0.0, true, 200.0),
-      numberOption("--mu", "MU", "wheel-rail friction coefficient", o.friction_coefficient, 0.0,
-                   false, 1.0),
-  };
-}
-
-std::vector<OptionSpec> optionsOf(Command command, Options& o) {
-  std::vector<OptionSpec> specs = commonOptions(o);
-  const std::vector<OptionSpec> own =
-      command == Command::kGeometry ? geometryOptions(o) : quasistaticOptions(o);
-  specs.insert(specs.end(), own.begin(), own.end());
-  return specs;
-}
-
 std::string formatNumber(const char* pattern, double value) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, pattern, value);
   return buffer;
 }
 
-std::string defaultText(const OptionSpec& spec) {
-  if (spec.number) return formatNumber("%g", *spec.number);
-  if (spec.text) return *spec.text;  // empty for --output: its help names the default
-  return "off";
-}
-
-// Lists the options with their defaults (taken from a default-constructed Options).
-void printOptionList(std::ostream& out, const std::vector<OptionSpec>& specs) {
-  for (const OptionSpec& spec : specs) {
-    std::string left = std::string("  ") + spec.name;
-    if (spec.metavar) left += std::string(" ") + spec.metavar;
-    if (left.size() < 28) left.resize(28, ' ');
-    std::string line = left + spec.help;
-    const std::string default_value = defaultText(spec);
-    if (!default_value.empty()) {
-      const std::string note = "(default: " + default_value + ")";
-      // Long defaults (file paths) go on a line of their own to stay within 100 columns.
-      line +=
-          line.size() + 1 + note.size() <= 100 ? " " + note : "\n" + std::string(30, ' ') + note;
-    }
-    out << line << "\n";
-  }
-}
-
-// Prints a comma-separated column list wrapped below 100 characters, each line indented.
-void printColumns(std::ostream& out, const char* columns) {
-  const std::string indent = "    ";
-  std::string line = indent;
-  std::string name;
+// A comma-separated column list wrapped below 100 characters, each line indented.
+std::string wrappedColumns(const char* columns) {
+  const std::string indent = "  ";
+  std::string text, line = indent, name;
   for (const char* c = columns;; ++c) {
     if (*c != ',' && *c != '\0') {
       name += *c;
       continue;
     }
     if (*c == ',') name += ',';
-    if (line.size() + name.size() > 96 && line.size() > indent.size()) {
-      out << line << "\n";
+    if (line.size() + name.size() > 94 && line.size() > indent.size()) {
+      text += line + "\n";
       line = indent;
     }
     line += name;
     name.clear();
     if (*c == '\0') break;
   }
-  out << line << "\n";
+  return text + line + "\n";
 }
 
 const char* const kGeometryColumns =
@@ -220,143 +99,118 @@ const char* const kQuasistaticColumns =
     "side,contact_y_rail_m,contact_angle_rad,rolling_radius_m,normal_force_N,creep_long,creep_lat,"
     "creep_spin_per_m,Fx_N,Fy_N,Mz_Nm,semi_axis_a_m,semi_axis_b_m,Q_N,P_N";
 
-void printGeometryHelp(std::ostream& out) {
-  out << "wheel_rail_contact geometry [options]\n"
-         "  Rigid contact of the wheelset on undisplaced rails for lateral displacements y from\n"
-         "  -y_max to +y_max: roll, rolling radii, their difference (left - right), contact\n"
-         "  angles and the contact points' lateral coordinates on the rail and wheel profiles.\n"
-         "  Columns:\n";
-  printColumns(out, kGeometryColumns);
-  out << "  With --conicity, the equivalent conicity for amplitudes 1..10 mm, columns:\n";
-  printColumns(out, kConicityColumns);
+std::string geometryDescription() {
+  return std::string(
+             "Rigid contact of the wheelset on undisplaced rails for lateral displacements y from\n"
+             "-y_max to +y_max: roll, rolling radii, their difference (left - right), contact\n"
+             "angles and the contact points' lateral coordinates on the rail and wheel profiles.\n"
+             "Columns:\n") +
+         wrappedColumns(kGeometryColumns) +
+         "With --conicity, the equivalent conicity for amplitudes 1..10 mm, columns:\n" +
+         wrappedColumns(kConicityColumns);
 }
 
-void printQuasistaticHelp(std::ostream& out) {
-  out << "wheel_rail_contact quasistatic [options]\n"
-         "  One wheelset rolling at --speed with spin speed/r0 at lateral shift --y and yaw\n"
-         "  --yaw; roll and height from the rigid contact geometry; each wheel carries the\n"
-         "  vertical force --load (normal force adjusted until P equals it, creep forces\n"
-         "  included). Hertz normal law of Zhai, Hertz ellipse, FASTSIM creep forces.\n"
-         "  Columns (one row per wheel; Fx, Fy, Mz in the contact frame, Q, P in the track\n"
-         "  frame, all on the wheel):\n";
-  printColumns(out, kQuasistaticColumns);
+std::string quasistaticDescription() {
+  return std::string(
+             "One wheelset rolling at --speed with spin speed/r0 at lateral shift --y and yaw\n"
+             "--yaw; roll and height from the rigid contact geometry; each wheel carries the\n"
+             "vertical force --load (normal force adjusted until P equals it, creep forces\n"
+             "included). Hertz normal law of Zhai, Hertz ellipse, FASTSIM creep forces.\n"
+             "Columns (one row per wheel; Fx, Fy, Mz in the contact frame, Q, P in the track\n"
+             "frame, all on the wheel):\n") +
+         wrappedColumns(kQuasistaticColumns);
 }
 
-void printUsage(std::ostream& out) {
-  Options defaults;
-  out << "usage: wheel_rail_contact geometry [options]\n"
-         "       wheel_rail_contact quasistatic [options]\n"
-         "       wheel_rail_contact [geometry | quasistatic] --help\n"
-         "Contact geometry and quasi-static contact forces of one wheelset on straight track.\n"
-         "SI units throughout (m, rad, N, m/s). Output: CSV on stdout (or --output FILE).\n\n";
-  printGeometryHelp(out);
-  out << "\n";
-  printQuasistaticHelp(out);
-  out << "\noptions of both subcommands:\n";
-  printOptionList(out, commonOptions(defaults));
-  out << "  --help                    this text\n";
-  out << "options of geometry:\n";
-  printOptionList(out, geometryOptions(defaults));
-  out << "options of quasistatic:\n";
-  printOptionList(out, quasistaticOptions(defaults));
+// One number option: its default (the value in `target`) and its range are shown by --help.
+CLI::Option* addNumber(CLI::App& app, const char* name, double& target, const char* help,
+                       CLI::Validator range) {
+  return app.add_option(name, target, help)->check(range)->capture_default_str();
 }
 
-void printCommandUsage(std::ostream& out, Command command) {
-  Options defaults;
-  out << "usage: ";
-  if (command == Command::kGeometry) {
-    printGeometryHelp(out);
-  } else {
-    printQuasistaticHelp(out);
-  }
-  out << "options:\n";
-  printOptionList(out, optionsOf(command, defaults));
-  out << "  --help                    this text\n";
+// The value of a number option as typed, or its default, for messages that quote it.
+std::string typedValue(const CLI::App& app, const char* name, double value) {
+  const CLI::Option* option = app.get_option(name);
+  return option->count() > 0 ? option->results().back() : formatNumber("%g", value);
 }
 
-double parseNumber(const OptionSpec& spec, const std::string& text) {
-  errno = 0;
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end == text.c_str() || *end != '\0' || errno == ERANGE ||
-      !std::isfinite(value)) {
-    throw UsageError(std::string("invalid value '") + text + "' for " + spec.name +
-                     ": not a finite number");
-  }
-  const bool below = spec.lower_open ? value <= spec.lower : value < spec.lower;
-  if (below || value > spec.upper) {
-    throw UsageError(std::string("invalid value '") + text + "' for " + spec.name +
-                     ": must be in " + (spec.lower_open ? "(" : "[") +
-                     formatNumber("%g", spec.lower) + ", " + formatNumber("%g", spec.upper) + "]");
-  }
-  return value;
-}
-
-/// Fills `options` from argv[first..argc). Returns false when --help was asked for.
-bool parseOptions(int argc, char** argv, int first, Command command, Options& options) {
-  const std::vector<OptionSpec> specs = optionsOf(command, options);
-  // The values as typed, so that the consistency checks below quote the user's text.
-  std::map<std::string, std::string> typed;
-  auto shown = [&](const char* name, double value) {
-    const auto it = typed.find(name);
-    return it != typed.end() ? it->second : formatNumber("%g", value);
-  };
-  for (int i = first; i < argc; ++i) {
-    std::string argument = argv[i];
-    if (argument == "--help" || argument == "-h") return false;
-    // Accept both "--name value" and "--name=value".
-    std::string inline_value;
-    bool has_inline_value = false;
-    const std::size_t equals = argument.find('=');
-    if (argument.rfind("--", 0) == 0 && equals != std::string::npos) {
-      inline_value = argument.substr(equals + 1);
-      argument = argument.substr(0, equals);
-      has_inline_value = true;
-    }
-    const auto spec = std::find_if(specs.begin(), specs.end(),
-                                   [&](const OptionSpec& s) { return argument == s.name; });
-    if (spec == specs.end()) {
-      throw UsageError("unknown option '" + argument + "'");
-    }
-    if (spec->flag) {
-      if (has_inline_value) {
-        throw UsageError(std::string("option ") + spec->name + " takes no value (got '" +
-                         inline_value + "')");
-      }
-      *spec->flag = true;
-      continue;
-    }
-    std::string value;
-    if (has_inline_value) {
-      value = inline_value;
-    } else if (i + 1 < argc) {
-      value = argv[++i];
-    } else {
-      throw UsageError(std::string("option ") + spec->name + " needs a value (" + spec->metavar +
-                       ")");
-    }
-    typed[spec->name] = value;
-    if (spec->number) {
-      *spec->number = parseNumber(*spec, value);
-    } else {
-      if (value.empty()) {
-        throw UsageError(std::string("invalid value '' for ") + spec->name + ": empty");
-      }
-      *spec->text = value;
-    }
-  }
-  if (options.back_to_back_m >= options.gauge_m) {
-    throw UsageError("invalid value '" + shown("--back-to-back", options.back_to_back_m) +
-                     "' for --back-to-back: must be less than --gauge (" +
-                     shown("--gauge", options.gauge_m) + ")");
+// Checks between options, once both are parsed; a failure is a bad command line like any other.
+void checkConsistency(const CLI::App& app, Command command, const Options& o) {
+  if (o.back_to_back_m >= o.gauge_m) {
+    throw CLI::ValidationError(
+        "--back-to-back", "invalid value '" + typedValue(app, "--back-to-back", o.back_to_back_m) +
+                              "': must be less than --gauge (" +
+                              typedValue(app, "--gauge", o.gauge_m) + ")");
   }
   if (command == Command::kGeometry &&
-      options.lateral_range_m / options.lateral_step_m > 0.5 * kMaxGeometryRows) {
-    throw UsageError("invalid value '" + shown("--y-step", options.lateral_step_m) +
-                     "' for --y-step: more than " + std::to_string(kMaxGeometryRows) +
-                     " rows for --y-max " + shown("--y-max", options.lateral_range_m));
+      o.lateral_range_m / o.lateral_step_m > 0.5 * kMaxGeometryRows) {
+    throw CLI::ValidationError(
+        "--y-step", "invalid value '" + typedValue(app, "--y-step", o.lateral_step_m) +
+                        "': more than " + std::to_string(kMaxGeometryRows) + " rows for --y-max " +
+                        typedValue(app, "--y-max", o.lateral_range_m));
   }
-  return true;
+}
+
+/// The whole command line: both subcommands with every option, its type, default (from `o`),
+/// unit (in the help text) and range. Parsing fills `o`.
+void declareCommandLine(CLI::App& app, Options& o) {
+  useToolConventions(app);
+  // The top-level --help lists the options of both subcommands.
+  app.set_help_flag();
+  app.set_help_all_flag("-h,--help", "print this help, with the options of both subcommands");
+  // At most one subcommand; none is reported after parsing, so that an unknown word is named
+  // as such rather than as a missing subcommand.
+  app.require_subcommand(0, 1);
+  app.callback([&app] {
+    if (app.get_subcommands().empty()) {
+      throw CLI::RequiredError("A subcommand (geometry or quasistatic)");
+    }
+  });
+  CLI::App* geometry = app.add_subcommand("geometry", geometryDescription());
+  CLI::App* quasistatic = app.add_subcommand("quasistatic", quasistaticDescription());
+  for (CLI::App* sub : {geometry, quasistatic}) {
+    sub->set_help_all_flag();
+    sub->set_help_flag("-h,--help", "print this help and exit");
+    sub->add_option("--wheel", o.wheel_file, "wheel profile CSV")
+        ->check(CLI::ExistingFile)
+        ->capture_default_str();
+    sub->add_option("--rail", o.rail_file, "rail profile CSV (un-canted)")
+        ->check(CLI::ExistingFile)
+        ->capture_default_str();
+    addNumber(*sub, "--gauge", o.gauge_m, "track gauge, measured 14 mm below the rail top (m)",
+              interval(0.5, 2.5, LowerBound::kOpen));
+    addNumber(*sub, "--back-to-back", o.back_to_back_m, "distance between the flange backs (m)",
+              interval(0.4, 2.5, LowerBound::kOpen));
+    addNumber(*sub, "--r0", o.nominal_wheel_radius_m,
+              "nominal rolling radius at the taping line (m)",
+              interval(0.1, 1.0, LowerBound::kOpen));
+    addNumber(*sub, "--cant", o.rail_inclination, "rail inclination as a slope (1:40 = 0.025)",
+              interval(-0.1, 0.1));
+    addNumber(*sub, "--twist-centre-depth", o.rail_twist_centre_depth_m,
+              "depth of the rail's twist centre below its top (m)",
+              interval(0.0, 0.3, LowerBound::kOpen));
+    sub->add_option("--output", o.output_file, "write the output to FILE (default: stdout)")
+        ->type_name("FILE")
+        ->check(kNonEmpty);
+    addFlag(*sub, "--pretty", o.pretty, "aligned table instead of CSV");
+  }
+  addNumber(*geometry, "--y-max", o.lateral_range_m,
+            "largest lateral wheelset displacement of the sweep (m)", interval(0.0, 0.03));
+  addNumber(*geometry, "--y-step", o.lateral_step_m, "step of the lateral displacement (m)",
+            interval(0.0, 0.03, LowerBound::kOpen));
+  addFlag(*geometry, "--conicity", o.conicity,
+          "print the equivalent conicity (EN 15302) for amplitudes 1..10 mm");
+  addNumber(*quasistatic, "--y", o.lateral_m,
+            "lateral wheelset displacement, positive to the left (m)", interval(-0.03, 0.03));
+  addNumber(*quasistatic, "--yaw", o.yaw_rad, "wheelset yaw angle (rad)", interval(-0.05, 0.05));
+  addNumber(*quasistatic, "--load", o.wheel_load_n, "vertical load per wheel (N)",
+            interval(0.0, 1e6, LowerBound::kOpen));
+  addNumber(*quasistatic, "--speed", o.speed_mps, "running speed (m/s)",
+            interval(0.0, 200.0, LowerBound::kOpen));
+  addNumber(*quasistatic, "--mu", o.friction_coefficient,
+            "wheel-rail friction coefficient (dimensionless)", interval(0.0, 1.0));
+  geometry->callback([geometry, &o] { checkConsistency(*geometry, Command::kGeometry, o); });
+  quasistatic->callback(
+      [quasistatic, &o] { checkConsistency(*quasistatic, Command::kQuasistatic, o); });
 }
 
 /// A result table: a header and rows of numbers or words.
@@ -565,39 +419,16 @@ Table quasistaticTable(const WheelRailGeometry& geometry, const Options& o) {
 }  // namespace
 
 int runWheelRailContactTool(int argc, char** argv, std::ostream& out, std::ostream& err) {
-  if (argc < 2) {
-    err << kProgram << ": missing subcommand (geometry or quasistatic); see '" << kProgram
-        << " --help'\n";
-    return kExitBadInput;
-  }
-  const std::string subcommand = argv[1];
-  if (subcommand == "--help" || subcommand == "-h") {
-    printUsage(out);
-    return kExitOk;
-  }
-  Command command;
-  if (subcommand == "geometry") {
-    command = Command::kGeometry;
-  } else if (subcommand == "quasistatic") {
-    command = Command::kQuasistatic;
-  } else {
-    err << kProgram << ": unknown subcommand '" << subcommand
-        << "' (expected geometry or quasistatic); see '" << kProgram << " --help'\n";
-    return kExitBadInput;
-  }
-  const std::string prefix = std::string(kProgram) + " " + commandName(command) + ": ";
-
   Options options;
-  try {
-    if (!parseOptions(argc, argv, 2, command, options)) {
-      printCommandUsage(out, command);
-      return kExitOk;
-    }
-  } catch (const UsageError& error) {
-    err << prefix << error.what() << "\nsee '" << kProgram << " " << commandName(command)
-        << " --help'\n";
-    return kExitBadInput;
-  }
+  CLI::App app(
+      "Contact geometry and quasi-static contact forces of one wheelset on straight track.\n"
+      "SI units throughout (m, rad, N, m/s). Output: CSV on stdout (or --output FILE).",
+      kProgram);
+  declareCommandLine(app, options);
+  if (const std::optional<int> code = parseCommandLine(app, argc, argv, out, err)) return *code;
+  const Command command =
+      app.got_subcommand("geometry") ? Command::kGeometry : Command::kQuasistatic;
+  const std::string prefix = std::string(kProgram) + " " + commandName(command) + ": ";
 
   // Set-up: the profiles and the geometry; then the table is computed and written (a failure
   // there is a failed run, exit_code.hpp).

@@ -54,20 +54,40 @@ std::map<std::string, long> messagesPerTopic(const std::string& path) {
 TEST(SimulateTool, BadArgumentsAndBadScenariosExitTwo) {
   ToolRun run = simulate({"--frobnicate"});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("unknown argument '--frobnicate'"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err,
+            "simulate: The following argument was not expected: --frobnicate\n"
+            "see 'simulate --help'\n");
   run = simulate({});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("--scenario is required"), std::string::npos);
   run = simulate({"--scenario", "/nonexistent/scenario.yaml"});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("/nonexistent/scenario.yaml: cannot open file"), std::string::npos)
+  EXPECT_EQ(run.err,
+            "simulate: --scenario: File does not exist: /nonexistent/scenario.yaml\n"
+            "see 'simulate --help'\n");
+  run = simulate({"--scenario", kScenario, "--summary"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, "simulate: --summary: 1 required FILE missing\nsee 'simulate --help'\n");
+  // One assignment per --set: a second word is not taken as another.
+  run = simulate({"--scenario", kScenario, "--set", "duration_s=0.01", "speed_kmh=100"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("not expected: speed_kmh=100"), std::string::npos) << run.err;
+  run = simulate({"--scenario", kScenario, "--quiet=no"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--quiet: invalid value 'no': takes no value"), std::string::npos)
       << run.err;
   run = simulate({"--scenario", kScenario, "--set", "solver.method=fastest", "--quiet"});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("(--set): key 'solver.method': value 'fastest' is not one of"),
             std::string::npos)
       << run.err;
-  EXPECT_EQ(simulate({"--help"}).exit_code, 0);
+  run = simulate({"--help"});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_TRUE(run.err.empty()) << run.err;
+  for (const char* option : {"--scenario", "--set", "--bag", "--lz4", "--csv", "--summary",
+                             "--quiet", "exit codes: 0 ok, 2 bad input"}) {
+    EXPECT_NE(run.out.find(option), std::string::npos) << option;
+  }
 }
 
 TEST(SimulateTool, ShortScenarioWritesCsvSummaryAndBag) {

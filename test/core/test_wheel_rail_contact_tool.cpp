@@ -243,6 +243,45 @@ TEST(WheelRailContactTool, BadOptionsExitWithTwoAndNameTheOptionAndValue) {
   }
 }
 
+TEST(WheelRailContactTool, CommandLineErrorsAreReportedWithTheOptionAndValue) {
+  struct Case {
+    std::vector<std::string> arguments;
+    std::string err;
+  };
+  const std::vector<Case> cases = {
+      {{"geometry", "--bogus"},
+       "wheel_rail_contact geometry: The following argument was not expected: --bogus\n"
+       "see 'wheel_rail_contact geometry --help'\n"},
+      {{"quasistatic", "--load"},
+       "wheel_rail_contact quasistatic: --load: 1 required FLOAT:(0, 1e+06] missing\n"
+       "see 'wheel_rail_contact quasistatic --help'\n"},
+      {{"quasistatic", "--mu", "1.5"},
+       "wheel_rail_contact quasistatic: --mu: invalid value '1.5': must be in [0, 1]\n"
+       "see 'wheel_rail_contact quasistatic --help'\n"},
+      {{"geometry", "--gauge", "0.5"},
+       "wheel_rail_contact geometry: --gauge: invalid value '0.5': must be in (0.5, 2.5]\n"
+       "see 'wheel_rail_contact geometry --help'\n"},
+      {{"quasistatic", "--yaw", "nan"},
+       "wheel_rail_contact quasistatic: --yaw: invalid value 'nan': not a finite number\n"
+       "see 'wheel_rail_contact quasistatic --help'\n"},
+  };
+  for (const Case& c : cases) {
+    const ToolRun run = runTool(c.arguments);
+    EXPECT_EQ(run.exit_code, 2) << c.arguments[0] << " " << c.arguments[1];
+    EXPECT_EQ(run.err, c.err);
+    EXPECT_TRUE(run.out.empty()) << run.out;
+  }
+  const ToolRun unknown = runTool({"sideways"}, false);
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.err,
+            "wheel_rail_contact: The following argument was not expected: sideways\n"
+            "see 'wheel_rail_contact --help'\n");
+  // The closed bounds belong to the ranges.
+  EXPECT_EQ(runTool({"geometry", "--y-max", "0.03", "--y-step", "0.03"}).exit_code, 0);
+  EXPECT_EQ(runTool({"quasistatic", "--mu", "0"}).exit_code, 0);
+  EXPECT_EQ(runTool({"quasistatic", "--mu", "1"}).exit_code, 0);
+}
+
 TEST(WheelRailContactTool, CoreErrorsExitWithTwo) {
   const std::string missing = kProfiles + "/no_such_wheel.csv";
   const ToolRun run = runTool({"geometry", "--wheel", missing}, false);
@@ -272,7 +311,7 @@ TEST(WheelRailContactTool, HelpListsEveryOption) {
     }
   }
   EXPECT_NE(run.out.find("config/profiles/s1002_wheel.csv"), std::string::npos);
-  EXPECT_NE(run.out.find("(default: 50168)"), std::string::npos);
+  EXPECT_NE(run.out.find("--load FLOAT:(0, 1e+06]=50168"), std::string::npos) << run.out;
 
   const ToolRun geometry_help = runTool({"geometry", "--help"});
   EXPECT_EQ(geometry_help.exit_code, 0);
