@@ -92,6 +92,7 @@ add_library(vehicle_track_dynamics_core
   src/core/coupling/coupling_iteration.cpp
   src/core/coupling/step_limit.cpp
   src/core/coupling/scenario.cpp
+  src/core/coupling/scenario_models.cpp
   src/core/coupling/simulation.cpp
 )
 target_include_directories(vehicle_track_dynamics_core PUBLIC include)

@@ -149,7 +149,8 @@ void BM_CoupledStep(benchmark::State& bench) {
   static const char* const methods[] = {"direct", "conventional", "wlse"};
   const std::string path =
       std::string(VTD_SOURCE_DIR) + "/config/scenarios/paper_random_200kmh_short.yaml";
-  static const ScenarioModels models(loadScenario(path));
+  static const LoadedScenario loaded = loadScenarioAndModels(path);
+  const ScenarioModels& models = *loaded.models;
   const Scenario scenario =
       loadScenario(path, {std::string("solver.method=") + methods[bench.range(0)]});
   const Simulation simulation(models, scenario);
@@ -173,7 +174,8 @@ BENCHMARK(BM_CoupledStep)
 void BM_CoupledStepIrregular(benchmark::State& bench) {
   const std::string path =
       std::string(VTD_SOURCE_DIR) + "/config/scenarios/paper_random_200kmh.yaml";
-  static const ScenarioModels models(loadScenario(path));
+  static const LoadedScenario loaded = loadScenarioAndModels(path);
+  const ScenarioModels& models = *loaded.models;
   const Scenario scenario = loadScenario(path, {"solver.method=direct"});
   const Simulation simulation(models, scenario);
   SimulationState state = simulation.initialState();

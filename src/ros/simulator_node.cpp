@@ -188,8 +188,9 @@ SimulatorNode::SimulatorNode(ros::NodeHandle node, const SimulatorOptions& optio
   for (const std::string& assignment : options_.overrides) {
     ROS_INFO("scenario override %s", assignment.c_str());
   }
-  scenario_ = loadScenario(options_.scenario, options_.overrides);
-  models_ = std::make_unique<ScenarioModels>(scenario_);
+  LoadedScenario loaded = loadScenarioAndModels(options_.scenario, options_.overrides);
+  scenario_ = std::move(loaded.scenario);
+  models_ = std::move(loaded.models);
   simulation_ = std::make_unique<Simulation>(*models_, scenario_);
   state_ = simulation_->initialState();
   steps_ = scenario_.steps();

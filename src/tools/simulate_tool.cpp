@@ -169,13 +169,14 @@ int runSimulateTool(int argc, char** argv, std::ostream& out, std::ostream& err,
   if (const std::optional<int> code = parseCommandLine(app, argc, argv, out, err)) return *code;
 
   std::optional<Scenario> scenario;
-  std::unique_ptr<ScenarioModels> models;
+  std::unique_ptr<const ScenarioModels> models;
   std::unique_ptr<Simulation> simulation;
   // Closed in order on every path after the run; a failing close is reported.
   std::vector<std::unique_ptr<OutputSink>> outputs;
   try {
-    scenario = loadScenario(options.scenario, options.overrides);
-    models = std::make_unique<ScenarioModels>(*scenario);
+    LoadedScenario loaded = loadScenarioAndModels(options.scenario, options.overrides);
+    scenario = std::move(loaded.scenario);
+    models = std::move(loaded.models);
     simulation = std::make_unique<Simulation>(*models, *scenario);
     if (!options.csv.empty()) outputs.push_back(std::make_unique<SimulationCsvWriter>(options.csv));
     if (!options.bag.empty()) {

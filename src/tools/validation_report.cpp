@@ -304,7 +304,8 @@ void coupledSection() {
                "| speed (km/h) | mean wheel 1L load (N) | min (N) | max (N) | rail deflection "
                "under 1L (mm) |\n|---|---|---|---|---|\n";
   const std::string path = std::string(VTD_SOURCE_DIR) + "/config/scenarios/smooth_track.yaml";
-  const ScenarioModels models(loadScenario(path));
+  const LoadedScenario loaded = loadScenarioAndModels(path);
+  const ScenarioModels& models = *loaded.models;
   for (const double speed : {100.0, 200.0}) {
     const Scenario scenario = loadScenario(path, {"speed_kmh=" + fmt("%.0f", speed)});
     const Simulation simulation(models, scenario);

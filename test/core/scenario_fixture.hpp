@@ -23,9 +23,9 @@ inline Scenario scenario(const std::string& name, const std::vector<std::string>
 /// Models of a scenario file, cached by file name: overrides must not change the models (only
 /// speed, duration, solver, output and initial keys).
 inline const ScenarioModels& modelsOf(const std::string& name) {
-  static std::map<std::string, std::unique_ptr<ScenarioModels>> cache;
+  static std::map<std::string, std::unique_ptr<const ScenarioModels>> cache;
   auto& entry = cache[name];
-  if (!entry) entry = std::make_unique<ScenarioModels>(scenario(name));
+  if (!entry) entry = loadScenarioAndModels(scenarioPath(name)).models;
   return *entry;
 }
 

@@ -488,8 +488,9 @@ TEST(ForcePredictor, OnSimulatedWheelRailForces) {
   // at least as many steps within the 0.5 N tolerance as the last value, and a worst error
   // within 10 % plus the tolerance of the last value's (no blow-up after fast changes).
   const std::string path = std::string(VTD_SOURCE_DIR) + "/config/scenarios/smooth_track.yaml";
-  const Scenario scenario = loadScenario(path, {"speed_kmh=200"});
-  const ScenarioModels models(scenario);
+  const LoadedScenario loaded = loadScenarioAndModels(path, {"speed_kmh=200"});
+  const Scenario& scenario = loaded.scenario;
+  const ScenarioModels& models = *loaded.models;
   const Simulation simulation(models, scenario);
   SimulationState state = simulation.initialState();
   state.vehicle.v(vehicle_dof::index(vehicle_dof::kCarBody, vehicle_dof::kVertical)) = 0.05;

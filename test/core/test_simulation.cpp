@@ -245,8 +245,9 @@ TEST(Simulation, MeasuredIrregularityFileDrivesTheRun) {
                                          "irregularity.file=../irregularities/"
                                          "example_measured_synthetic.csv",
                                          "duration_s=0.4", "lead_in_m=2"};
-  const Scenario s = scenario("smooth_track", file);
-  const ScenarioModels models(s);
+  const LoadedScenario loaded = loadScenarioAndModels(testing::scenarioPath("smooth_track"), file);
+  const Scenario& s = loaded.scenario;
+  const ScenarioModels& models = *loaded.models;
   const Simulation simulation(models, s);
   SimulationState state = simulation.initialState();
   double p_range = 0.0, q_max = 0.0;
@@ -263,9 +264,9 @@ TEST(Simulation, MeasuredIrregularityFileDrivesTheRun) {
   EXPECT_GT(q_max, 100.0);
   std::vector<std::string> too_long = file;
   too_long.push_back("duration_s=10");  // 278 m at 100 km/h against a 200 m record
-  const Scenario long_run = scenario("smooth_track", too_long);
   try {
-    buildIrregularity(long_run);
+    // The loader builds the models, so it finds the short record before any run.
+    scenario("smooth_track", too_long);
     FAIL() << "a 200 m record was accepted for a 278 m run";
   } catch (const ConfigError& error) {
     EXPECT_NE(std::string(error.what()).find("example_measured_synthetic.csv"), std::string::npos)

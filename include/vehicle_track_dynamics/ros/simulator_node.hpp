@@ -91,7 +91,7 @@ class SimulatorNode {
   SimulatorOptions options_;
   const std::atomic<bool>& stop_requested_;
   Scenario scenario_;
-  std::unique_ptr<ScenarioModels> models_;
+  std::unique_ptr<const ScenarioModels> models_;
   std::unique_ptr<Simulation> simulation_;
   SimulationState state_;
   long steps_ = 0;

@@ -7,14 +7,12 @@
 
 #include "vehicle_track_dynamics/core/common/errors.hpp"
 #include "vehicle_track_dynamics/core/common/text.hpp"
-#include "vehicle_track_dynamics/core/contact/profile.hpp"
 #include "vehicle_track_dynamics/core/contact/wheel_rail_contact.hpp"
+#include "vehicle_track_dynamics/core/coupling/scenario_models.hpp"
 #include "vehicle_track_dynamics/core/coupling/step_limit.hpp"
 #include "vehicle_track_dynamics/core/integration/zhai_integrator.hpp"
 #include "vehicle_track_dynamics/core/track/track_model.hpp"
-#include "vehicle_track_dynamics/core/track/track_parameters.hpp"
 #include "vehicle_track_dynamics/core/vehicle/vehicle_model.hpp"
-#include "vehicle_track_dynamics/core/vehicle/vehicle_parameters.hpp"
 
 namespace vtd {
 namespace {
@@ -211,7 +209,8 @@ double Scenario::requiredTrackLengthM() const { return speed_mps * duration_s + 
 
 std::string scenarioParametersMarkdown() { return scenarioTable().markdown(); }
 
-Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+LoadedScenario loadScenarioAndModels(const std::string& path,
+                                     const std::vector<std::string>& overrides) {
   const FlatDocument document = applyOverrides(loadFlatYaml(path), overrides);
   // dt_s: auto is resolved in stage 3, from the models; the table reads numbers only.
   const auto dt_entry = document.entries.find("dt_s");
@@ -314,16 +313,10 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   solver.threads = file.threads;
   errors.throwIfAny();
 
-  // Stage 2: the model files it names (each reports its own problems).
-  std::unique_ptr<VehicleModel> vehicle;
-  std::unique_ptr<TrackModel> track;
+  // Stage 2: the models, built from the files it names (each reports its own problems).
+  std::unique_ptr<const ScenarioModels> models;
   try {
-    vehicle = std::make_unique<VehicleModel>(loadVehicleParameters(s.vehicle_file));
-  } catch (const ConfigError& e) {
-    for (const std::string& problem : e.problems()) errors.add(problem);
-  }
-  try {
-    track = std::make_unique<TrackModel>(loadTrackParameters(s.track_file));
+    models = std::make_unique<const ScenarioModels>(s);
   } catch (const ConfigError& e) {
     for (const std::string& problem : e.problems()) errors.add(problem);
   }
@@ -331,25 +324,17 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
 
   // Stage 3: the time step. Zhai's explicit scheme is stable only below the limits of the
   // stiffest mode and of the creep forces' damping on the rail (step_limit.hpp); dt_s: auto
-  // takes a margin below the limit at raised wheel loads.
-  std::unique_ptr<WheelRailGeometry> geometry;
-  try {
-    geometry = std::make_unique<WheelRailGeometry>(
-        Profile::load(s.wheel_profile_file, ProfileKind::kWheel),
-        Profile::load(s.rail_profile_file, ProfileKind::kRail),
-        wheelRailPairSettings(vehicle->parameters(), track->parameters()));
-  } catch (const ConfigError& e) {
-    for (const std::string& problem : e.problems()) errors.add(problem);
-  }
-  errors.throwIfAny();
-  const WheelRailContactModel contact(*vehicle, *track, *geometry,
-                                      wheelRailContactSettings(track->parameters()));
-  const StepLimits limits = zhaiStepLimits(*vehicle, *track, contact, s.speed_mps, 1.0);
+  // takes a margin below the limit at raised wheel loads. The estimate uses the online search.
+  const VehicleModel& vehicle = models->vehicle;
+  const TrackModel& track = models->track;
+  const WheelRailContactModel contact(vehicle, track, models->geometry,
+                                      wheelRailContactSettings(track.parameters()));
+  const StepLimits limits = zhaiStepLimits(vehicle, track, contact, s.speed_mps, 1.0);
   s.step_limit_s = limits.limit_s;
   s.step_limit_mechanism = limits.governing();
   if (automatic_step) {
     const StepLimits loaded =
-        zhaiStepLimits(*vehicle, *track, contact, s.speed_mps, kAutoStepLoadFactor);
+        zhaiStepLimits(vehicle, track, contact, s.speed_mps, kAutoStepLoadFactor);
     s.dt_s = automaticTimeStep(loaded.limit_s, s.output_rate_hz);
   } else if (solver.integrator == IntegratorKind::kZhai && file.stability_check &&
              s.dt_s > limits.limit_s) {
@@ -374,7 +359,11 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     errors.add(out.str());
   }
   errors.throwIfAny();
-  return s;
+  return {std::move(s), std::move(models)};
+}
+
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  return loadScenarioAndModels(path, overrides).scenario;
 }
 
 TrackIrregularity buildIrregularity(const Scenario& scenario) {

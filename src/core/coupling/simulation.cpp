@@ -6,19 +6,9 @@
 #include <sstream>
 
 #include "vehicle_track_dynamics/core/common/errors.hpp"
-#include "vehicle_track_dynamics/core/contact/profile.hpp"
-#include "vehicle_track_dynamics/core/track/track_parameters.hpp"
-#include "vehicle_track_dynamics/core/vehicle/vehicle_parameters.hpp"
 
 namespace vtd {
 namespace {
-
-WheelRailGeometry scenarioGeometry(const Scenario& scenario, const VehicleModel& vehicle,
-                                   const TrackModel& track) {
-  return WheelRailGeometry(Profile::load(scenario.wheel_profile_file, ProfileKind::kWheel),
-                           Profile::load(scenario.rail_profile_file, ProfileKind::kRail),
-                           wheelRailPairSettings(vehicle.parameters(), track.parameters()));
-}
 
 /// Names of the force channels, for the iteration's error message.
 const char* const* channelNames() {
@@ -50,13 +40,6 @@ std::string channelName(int channel) {
   return std::string(channel % 2 == 0 ? "Q_" : "P_") + std::to_string(wheel / 2 + 1) +
          (wheel % 2 == 0 ? "L" : "R") + "_N";
 }
-
-ScenarioModels::ScenarioModels(const Scenario& scenario)
-    : vehicle(loadVehicleParameters(scenario.vehicle_file)),
-      track(loadTrackParameters(scenario.track_file)),
-      geometry(scenarioGeometry(scenario, vehicle, track)),
-      table(ContactTable::cached(geometry, defaultTableCacheDirectory())),
-      irregularity(buildIrregularity(scenario)) {}
 
 Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario)
     : models_(models),

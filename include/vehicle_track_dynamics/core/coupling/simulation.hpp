@@ -23,6 +23,7 @@
 #include "vehicle_track_dynamics/core/coupling/coupling_iteration.hpp"
 #include "vehicle_track_dynamics/core/coupling/force_predictor.hpp"
 #include "vehicle_track_dynamics/core/coupling/scenario.hpp"
+#include "vehicle_track_dynamics/core/coupling/scenario_models.hpp"
 #include "vehicle_track_dynamics/core/integration/integration_scheme.hpp"
 #include "vehicle_track_dynamics/core/track/track_irregularity.hpp"
 #include "vehicle_track_dynamics/core/track/track_model.hpp"
@@ -42,19 +43,6 @@ constexpr double kMaxCreepGrowth = 100.0;
 
 /// "Q_1L_N"-style name of a channel, for messages.
 std::string channelName(int channel);
-
-/// The models a scenario names, built once: vehicle, track, geometry and its contact table,
-/// irregularity. Not copied or moved: the table refers to the geometry.
-struct ScenarioModels {
-  VehicleModel vehicle;
-  TrackModel track;
-  WheelRailGeometry geometry;
-  ContactTable table;
-  TrackIrregularity irregularity;
-  explicit ScenarioModels(const Scenario& scenario);
-  ScenarioModels(const ScenarioModels&) = delete;
-  ScenarioModels& operator=(const ScenarioModels&) = delete;
-};
 
 /// Full state of the coupled run.
 struct SimulationState {
