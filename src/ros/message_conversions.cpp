@@ -77,7 +77,8 @@ void toMessage(const Simulation& simulation, const SimulationState& state,
   }
 }
 
-void toMessage(const Simulation& simulation, const SimulationState& state,
+// The contacts carry everything the message holds; the simulation keeps the converters' shape.
+void toMessage(const Simulation&, const SimulationState& state,
                vehicle_track_dynamics::WheelRailContacts& message) {
   stamp(state, message.header);
   message.contacts.resize(kWheels);
@@ -108,9 +109,8 @@ void toMessage(const Simulation& simulation, const SimulationState& state,
     out.rolling_radius_m = c.geometry.rolling_radius_m;
     out.ellipse_a_m = c.ellipse.a_m;
     out.ellipse_b_m = c.ellipse.b_m;
-    const RailSectionMotion rail = simulation.railAtWheel(state, i);
-    out.rail_lateral_m = rail.lateral_m;
-    out.rail_vertical_m = rail.vertical_m;
+    out.rail_lateral_m = c.rail.lateral_m;
+    out.rail_vertical_m = c.rail.vertical_m;
   }
 }
 

@@ -57,11 +57,11 @@ const std::vector<Column>& columnTable() {
     perWheel("P_", "_N", [](const Simulation&, const SimulationState& s, int i) {
       return s.contacts[i].vertical_force_n();
     });
-    perWheel("rail_y_", "_m", [](const Simulation& sim, const SimulationState& s, int i) {
-      return sim.railAtWheel(s, i).lateral_m;
+    perWheel("rail_y_", "_m", [](const Simulation&, const SimulationState& s, int i) {
+      return s.contacts[i].rail.lateral_m;
     });
-    perWheel("rail_z_", "_m", [](const Simulation& sim, const SimulationState& s, int i) {
-      return sim.railAtWheel(s, i).vertical_m;
+    perWheel("rail_z_", "_m", [](const Simulation&, const SimulationState& s, int i) {
+      return s.contacts[i].rail.vertical_m;
     });
     perWheel("start_Q_", "_N", [](const Simulation&, const SimulationState& s, int i) {
       return s.start[lateralChannel(i)];

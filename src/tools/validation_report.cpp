@@ -319,7 +319,7 @@ void coupledSection() {
       sum += load;
       low = std::min(low, load);
       high = std::max(high, load);
-      deflection += simulation.railAtWheel(state, 0).vertical_m;
+      deflection += state.contacts[0].rail.vertical_m;
       ++samples;
     }
     std::cout << "| " << speed << " | " << fmt("%.1f", sum / samples) << " | " << fmt("%.1f", low)

@@ -72,7 +72,7 @@ TEST(Simulation, SteadyWheelLoadOnASmoothTrackIsTheStaticLoad) {
       low[i] = std::min(low[i], p);
       high[i] = std::max(high[i], p);
     }
-    deflection += simulation.railAtWheel(state, 0).vertical_m;
+    deflection += state.contacts[0].rail.vertical_m;
   }
   // The acceptance: 50.17 kN +- 0.5 %; the model holds it to 0.1 %.
   EXPECT_NEAR(staticLoad(), 50.17e3, 0.005 * 50.17e3);

@@ -384,6 +384,7 @@ void WheelRailContactModel::evaluateWheelsets(const VehicleState& vehicle,
           kinematicsOf(wheel, vehicle, rails[wheel], speed_mps, irregularity, trig);
       wheelContact(side, k, reference_gap_m_[wheel], static_penetration_m_[wheel], trig,
                    contacts[wheel]);
+      contacts[wheel].rail = rails[wheel];
     }
   }
 }

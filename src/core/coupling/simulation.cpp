@@ -127,11 +127,6 @@ ForceChannels Simulation::channelsOf(const WheelContactSet& contacts) {
   return channels;
 }
 
-RailSectionMotion Simulation::railAtWheel(const SimulationState& state, int wheel) const {
-  return models_.track.railMotion(state.track, static_cast<RailSide>(wheel % 2),
-                                  state.wheel_shapes.row(wheel / 2));
-}
-
 void Simulation::advanceKinematics(SimulationState& state) const {
   const double next_centre = state.vehicle_centre_x_m + scenario_.speed_mps * scenario_.dt_s;
   // The window moves before the step (it reprojects x, v, a and a_prev of t_{n-1}), so that

@@ -35,6 +35,9 @@ WheelRailContactSettings wheelRailContactSettings(const TrackParameters& track);
 
 /// Everything known about one wheel's contact after an evaluation. Track axes (REP-103).
 struct WheelContact {
+  /// The rail's twist centre under the wheel where the contact was evaluated (irregularity not
+  /// included): with Newmark, the response to the forces of the last iteration.
+  RailSectionMotion rail;
   ContactGeometry geometry;
   bool in_contact = false;
   double normal_force_n = 0.0;

@@ -100,8 +100,6 @@ class Simulation {
   double wheelsetX(const SimulationState& state, int w) const {
     return state.vehicle_centre_x_m + models_.vehicle.wheelsetOffsets()[w];
   }
-  /// Rail motion under wheel i (2 w + side).
-  RailSectionMotion railAtWheel(const SimulationState& state, int wheel) const;
   /// Distance run by the car body since the start, m.
   double distance(const SimulationState& state) const {
     return state.vehicle_centre_x_m - initial_state_.vehicle_centre_x_m;
