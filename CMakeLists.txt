@@ -69,6 +69,7 @@ add_library(vehicle_track_dynamics_core
   src/core/common/errors.cpp
   src/core/common/exit_code.cpp
   src/core/common/units.cpp
+  src/core/common/csv_table.cpp
   src/core/common/parameter_table.cpp
   src/core/common/worker_team.cpp
   src/core/vehicle/vehicle_parameters.cpp

@@ -560,7 +560,7 @@ TEST(TrackIrregularity, BadMeasuredFilesAreRejectedWithFileLineAndReason) {
   const std::string bad_unit = writeFile("bad_unit.csv", "# units: distance=m irregularity=cm\n");
   EXPECT_EQ(loadError(bad_unit, 4.0),
             bad_unit + ":1: unit 'irregularity=cm' is not supported; use distance=<m|km> " +
-                "irregularity=<m|mm>");
+                "irregularity=<mm|m>");
 
   const std::string nan = writeFile("nan.csv", units + names +
                                                    "0,0,0,0,0\n1,0.1,0,0,0\n2,0.2,nan,0,0\n"
@@ -572,7 +572,9 @@ TEST(TrackIrregularity, BadMeasuredFilesAreRejectedWithFileLineAndReason) {
                                                                "0,0,0,0,0\n1,0.1,0,0,0\n"
                                                                "1,0.2,0,0,0\n3,0.1,0,0,0\n");
   EXPECT_EQ(loadError(backwards, 3.0),
-            backwards + ":5: distance 1 m does not increase (previous 1 m)");
+            backwards +
+                ":5: value 1 m in column 'distance' does not increase (previous row 1 m); " +
+                "the column must increase strictly");
 
   EXPECT_EQ(loadError(good, 10.0),
             good + ": the data cover 4 m from the first row; the run needs 10 m");
@@ -595,7 +597,54 @@ TEST(TrackIrregularity, BadMeasuredFilesAreRejectedWithFileLineAndReason) {
   EXPECT_EQ(loadError(few, 0.0), few + ": 2 data rows; a measured irregularity needs at least 4");
 
   EXPECT_EQ(loadError(::testing::TempDir() + "absent.csv", 1.0),
-            ::testing::TempDir() + "absent.csv: cannot open irregularity file");
+            ::testing::TempDir() + "absent.csv: cannot open measured irregularity file");
+}
+
+std::vector<std::string> loadProblems(const std::string& path, double required_length_m) {
+  try {
+    TrackIrregularity::fromFile(path, required_length_m);
+  } catch (const ConfigError& error) {
+    return error.problems();
+  }
+  return {};
+}
+
+TEST(TrackIrregularity, EveryProblemOfAMeasuredFileIsReportedWithItsLineColumnAndValue) {
+  // A value out of the double range (line 4), a short row (5), a value out of range (6) and a
+  // distance that goes back (7); the extra column 'note' is not read. Problems of single lines
+  // come in file order, then the order and the range checks of the whole columns.
+  const std::string path =
+      writeFile("many_problems.csv",
+                "# units: distance=km irregularity=mm\n"
+                "distance,left_vertical,left_lateral,right_vertical,right_lateral,note\n"
+                "0,0,0,0,0,a\n0.001,1e309,0,0,0,b\n0.002,0,0,0\n0.003,0,2000,0,0,c\n"
+                "0.0025,0,0,0,0,d\n0.004,0,0,0,-0,e\n");
+  const std::vector<std::string> expected{
+      path + ":4: value '1e309' in column 'left_vertical' is not a finite number",
+      path + ":5: 4 values, the column names give 6",
+      path +
+          ":7: value 0.0025 km in column 'distance' does not increase (previous row 0.003 km); "
+          "the column must increase strictly",
+      path +
+          ":6: value 2000 mm (2 m) in column 'left_lateral' is out of range; valid range "
+          "[-1, 1] m"};
+  EXPECT_EQ(loadProblems(path, 0.0), expected);
+
+  const std::string header =
+      writeFile("header_problems.csv",
+                "# units: distance=m distance=km\n"
+                "distance,left_vertical,left_lateral,distance,right_lateral\n0,0,0,0,0\n");
+  const std::vector<std::string> header_expected{
+      header + ":1: the units line gives distance=<m|km> twice",
+      header +
+          ":1: the units line does not give irregularity=<mm|m>; write '# units: "
+          "distance=<m|km> irregularity=<mm|m>'",
+      header + ":2: column 'distance' is named twice (fields 1 and 4)",
+      header +
+          ":2: column 'right_vertical' is missing; the columns are "
+          "distance,left_vertical,left_lateral,right_vertical,right_lateral",
+      header + ": 1 data row; a measured irregularity needs at least 4"};
+  EXPECT_EQ(loadProblems(header, 0.0), header_expected);
 }
 
 // ---------------------------------------------------------------------------------------------

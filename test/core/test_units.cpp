@@ -39,5 +39,20 @@ TEST(Units, RejectsMalformedValues) {
   EXPECT_FALSE(parseQuantity("inf m", Dimension::kLength).ok);
 }
 
+TEST(Units, FactorsOfUnitSymbolsAndBareNumbers) {
+  EXPECT_EQ(unitFactor("mm", Dimension::kLength), 1e-3);
+  EXPECT_EQ(unitFactor("km", Dimension::kLength), 1e3);
+  EXPECT_EQ(unitFactor("m", Dimension::kLength), 1.0);
+  EXPECT_FALSE(unitFactor("cm", Dimension::kLength).has_value());
+  EXPECT_FALSE(unitFactor("kg", Dimension::kLength).has_value());
+  EXPECT_TRUE(parseNumber(" -0.5e-3 ").ok);
+  EXPECT_FALSE(parseNumber("1e309").ok);
+  EXPECT_FALSE(parseNumber("1e-400").ok);  // underflows: ERANGE
+  EXPECT_FALSE(parseNumber("1 2").ok);
+  // A NUL byte does not end the text: "1\0x" is not the number 1.
+  EXPECT_FALSE(parseNumber(std::string("1\0x", 3)).ok);
+  EXPECT_FALSE(parseNumber(std::string("1\0", 2)).ok);
+}
+
 }  // namespace
 }  // namespace vtd

@@ -61,6 +61,13 @@ std::vector<std::string> acceptedUnits(Dimension dimension) {
   return units;
 }
 
+std::optional<double> unitFactor(const std::string& symbol, Dimension dimension) {
+  for (const auto& unit : unitTable().at(dimension)) {
+    if (symbol == unit.symbol) return unit.to_si;
+  }
+  return std::nullopt;
+}
+
 ParsedQuantity parseQuantity(const std::string& raw_text, Dimension dimension) {
   ParsedQuantity result;
   const std::string text = trim(raw_text, " \t");
@@ -116,7 +123,8 @@ ParsedQuantity parseNumber(const std::string& raw_text) {
   char* end = nullptr;
   errno = 0;
   const double number = std::strtod(begin, &end);
-  if (text.empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(number)) {
+  // The end is compared with the text's size: a NUL byte inside the text must not end it.
+  if (text.empty() || end != begin + text.size() || errno == ERANGE || !std::isfinite(number)) {
     result.error = "'" + text + "' is not a finite number";
     return result;
   }

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
+#include "vehicle_track_dynamics/core/common/csv_table.hpp"
 #include "vehicle_track_dynamics/core/common/errors.hpp"
-#include "vehicle_track_dynamics/core/common/text.hpp"
 
 namespace vtd {
 namespace {
@@ -20,6 +19,24 @@ Coverage requiredCoverage(ProfileKind kind) {
   return kind == ProfileKind::kWheel ? Coverage{-0.035, 0.045} : Coverage{-0.025, 0.025};
 }
 
+// The file format of docs/MODEL.md 5.1: y and z in this order, a names line optional.
+const CsvSchema& profileSchema() {
+  static const CsvSchema schema = [] {
+    CsvSchema s;
+    s.kind = "profile";
+    s.unit_groups = {{"", Dimension::kLength, {"mm", "m"}}};
+    s.header_keys = {"profile"};
+    // A metre either way holds any wheel or rail section; the bound keeps the spline's
+    // differences and slopes finite.
+    const Range section = Range::closed(-1.0, 1.0);
+    s.columns = {{"y", "", section, CsvOrder::kStrictlyMonotonic}, {"z", "", section}};
+    s.layout = CsvLayout::kPositional;
+    s.min_rows = 20;
+    return s;
+  }();
+  return schema;
+}
+
 }  // namespace
 
 double ProfileSample::crownCurvature() const {
@@ -30,86 +47,22 @@ double ProfileSample::crownCurvature() const {
 }
 
 Profile Profile::load(const std::string& path, ProfileKind expected) {
-  std::ifstream file(path);
-  if (!file) throw ConfigError({path + ": cannot open profile file"});
+  ErrorCollector errors;
+  const CsvTable table = readCsvTable(path, profileSchema(), errors);
   const std::string expected_name = expected == ProfileKind::kWheel ? "wheel" : "rail";
-  double scale = 0.0;
-  std::string kind_name;
-  std::vector<double> y, z;
-  std::vector<int> lines;
-  std::string line;
-  int number = 0;
-  bool header_seen = false;
-  while (std::getline(file, line)) {
-    ++number;
-    const std::string text = trim(line);
-    if (text.empty()) continue;
-    if (text[0] == '#') {
-      const std::string body = trim(text.substr(1));
-      if (body.rfind("units:", 0) == 0) {
-        const std::string unit = trim(body.substr(6));
-        if (unit == "mm") {
-          scale = 1e-3;
-        } else if (unit == "m") {
-          scale = 1.0;
-        } else {
-          throw ConfigError({path + ":" + std::to_string(number) + ": unit '" + unit +
-                             "' is not supported; use 'mm' or 'm'"});
-        }
-      } else if (body.rfind("profile:", 0) == 0) {
-        kind_name = trim(body.substr(8));
-      }
-      continue;
-    }
-    if (!header_seen && text.rfind("y_", 0) == 0) {  // column names
-      header_seen = true;
-      continue;
-    }
-    std::istringstream fields(text);
-    std::string y_text, z_text;
-    std::getline(fields, y_text, ',');
-    std::getline(fields, z_text, ',');
-    char* end_y = nullptr;
-    char* end_z = nullptr;
-    const double y_value = std::strtod(y_text.c_str(), &end_y);
-    const double z_value = std::strtod(z_text.c_str(), &end_z);
-    if (y_text.empty() || z_text.empty() || *end_y != '\0' || *end_z != '\0' ||
-        !std::isfinite(y_value) || !std::isfinite(z_value)) {
-      throw ConfigError({path + ":" + std::to_string(number) + ": '" + text +
-                         "' is not a pair of finite numbers 'y,z'"});
-    }
-    y.push_back(y_value);
-    z.push_back(z_value);
-    lines.push_back(number);
+  const auto kind = table.headers.find("profile");
+  if (kind == table.headers.end()) {
+    errors.add(path + ": no profile header; add a line '# profile: " + expected_name + "'");
+  } else if (kind->second.value != expected_name) {
+    errors.add(path + ":" + std::to_string(kind->second.line) + ": profile header says '" +
+               kind->second.value + "', expected '# profile: " + expected_name + "'");
   }
-  if (scale == 0.0) {
-    throw ConfigError({path + ": missing unit header; add a line '# units: mm' (or m)"});
-  }
-  if (kind_name != expected_name) {
-    throw ConfigError({path + ": profile header says '" +
-                       (kind_name.empty() ? std::string("(none)") : kind_name) +
-                       "', expected '# profile: " + expected_name + "'"});
-  }
-  if (y.size() < 20) {
-    throw ConfigError(
-        {path + ": " + std::to_string(y.size()) + " points; a profile needs at least 20"});
-  }
-  // Strictly monotonic in either direction; stored increasing.
-  const bool increasing = y[1] > y[0];
-  for (size_t i = 1; i < y.size(); ++i) {
-    if (increasing ? !(y[i] > y[i - 1]) : !(y[i] < y[i - 1])) {
-      std::ostringstream out;
-      out << path << ":" << lines[i] << ": lateral coordinate " << y[i] << " is not strictly "
-          << (increasing ? "increasing" : "decreasing") << " (previous " << y[i - 1] << ")";
-      throw ConfigError({out.str()});
-    }
-  }
-  if (!increasing) {
+  errors.throwIfAny();
+  std::vector<double> y = table.column("y"), z = table.column("z");
+  if (y[1] < y[0]) {  // stored increasing
     std::reverse(y.begin(), y.end());
     std::reverse(z.begin(), z.end());
   }
-  for (double& value : y) value *= scale;
-  for (double& value : z) value *= scale;
   Profile profile(std::move(y), std::move(z), expected, path);
   const Coverage needed = requiredCoverage(expected);
   if (profile.minY() > needed.from_m || profile.maxY() < needed.to_m) {

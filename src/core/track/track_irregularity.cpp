@@ -4,13 +4,11 @@
 #include <array>
 #include <cmath>
 #include <complex>
-#include <fstream>
 #include <random>
-#include <sstream>
 
+#include "vehicle_track_dynamics/core/common/csv_table.hpp"
 #include "vehicle_track_dynamics/core/common/errors.hpp"
 #include "vehicle_track_dynamics/core/common/parameter_table.hpp"
-#include "vehicle_track_dynamics/core/common/text.hpp"
 #include "vehicle_track_dynamics/core/track/track_model.hpp"
 
 namespace vtd {
@@ -78,7 +76,27 @@ double germanDensityPerRadian(const GermanLevel& level, IrregularityComponent co
   return 0.0;
 }
 
-std::string located(const std::string& path, int line) { return path + ":" + std::to_string(line); }
+// The measured-irregularity file of docs/MODEL.md 6: named columns in any order.
+const CsvSchema& measuredSchema() {
+  static const CsvSchema schema = [] {
+    CsvSchema s;
+    s.kind = "measured irregularity";
+    s.unit_groups = {{"distance", Dimension::kLength, {"m", "km"}},
+                     {"irregularity", Dimension::kLength, {"mm", "m"}}};
+    // Bounds far beyond any track and any irregularity; they keep the resampling's
+    // differences finite.
+    const Range distance = Range::closed(-1e9, 1e9), value = Range::closed(-1.0, 1.0);
+    s.columns = {{"distance", "distance", distance, CsvOrder::kStrictlyIncreasing},
+                 {"left_vertical", "irregularity", value},
+                 {"left_lateral", "irregularity", value},
+                 {"right_vertical", "irregularity", value},
+                 {"right_lateral", "irregularity", value}};
+    s.layout = CsvLayout::kNamed;
+    s.min_rows = 4;
+    return s;
+  }();
+  return schema;
+}
 
 // In-place radix-2 FFT with the + sign, X_n = sum_k x_k exp(+2 pi i k n / N): the synthesis
 // direction. Twiddles are computed directly (no recurrence) to keep 1e-16 accuracy at 2^24.
@@ -378,129 +396,34 @@ TrackIrregularity TrackIrregularity::fromFile(const std::string& path, double re
     checkOnset(path, options.start_m, options.lead_in_m, errors);
     errors.throwIfAny();
   }
-  std::ifstream file(path);
-  if (!file) throw ConfigError({path + ": cannot open irregularity file"});
-  const std::array<std::string, 5> kColumns{"distance", "left_vertical", "left_lateral",
-                                            "right_vertical", "right_lateral"};
-  const std::string column_list =
-      "distance,left_vertical,left_lateral,right_vertical,right_lateral";
-  double distance_scale = 0.0, value_scale = 0.0;
-  std::string distance_unit;
-  std::array<int, 5> column_of{-1, -1, -1, -1, -1};
-  int field_count = 0;
-  bool names_seen = false;
-  std::array<std::vector<double>, 5> data;
-  std::vector<int> lines;
-  std::string line;
-  int number = 0;
-  while (std::getline(file, line)) {
-    ++number;
-    const std::string text = trim(line);
-    if (text.empty()) continue;
-    if (text[0] == '#') {
-      const std::string body = trim(text.substr(1));
-      if (body.rfind("units:", 0) != 0) continue;
-      std::string spec = body.substr(6);
-      std::replace(spec.begin(), spec.end(), ',', ' ');
-      std::istringstream tokens(spec);
-      std::string token;
-      while (tokens >> token) {
-        const auto equals = token.find('=');
-        const std::string key = token.substr(0, equals);
-        const std::string unit = equals == std::string::npos ? "" : token.substr(equals + 1);
-        if (key == "distance" && (unit == "m" || unit == "km")) {
-          distance_scale = unit == "m" ? 1.0 : 1e3;
-          distance_unit = unit;
-        } else if (key == "irregularity" && (unit == "m" || unit == "mm")) {
-          value_scale = unit == "m" ? 1.0 : 1e-3;
-        } else {
-          throw ConfigError({located(path, number) + ": unit '" + token +
-                             "' is not supported; use distance=<m|km> irregularity=<m|mm>"});
-        }
-      }
-      if (distance_scale == 0.0 || value_scale == 0.0) {
-        throw ConfigError({located(path, number) +
-                           ": the units line needs both distance=<m|km> and irregularity=<m|mm>"});
-      }
-      continue;
-    }
-    std::vector<std::string> fields;
-    {
-      std::istringstream split(text);
-      std::string field;
-      while (std::getline(split, field, ',')) fields.push_back(trim(field));
-    }
-    if (!names_seen) {
-      char* end = nullptr;
-      std::strtod(fields[0].c_str(), &end);
-      if (end != fields[0].c_str()) {
-        throw ConfigError({located(path, number) + ": data before the column names; add a line '" +
-                           column_list + "'"});
-      }
-      for (int c = 0; c < 5; ++c) {
-        const auto found = std::find(fields.begin(), fields.end(), kColumns[c]);
-        if (found == fields.end()) {
-          throw ConfigError({located(path, number) + ": column '" + kColumns[c] +
-                             "' is missing; the columns are " + column_list});
-        }
-        column_of[c] = static_cast<int>(found - fields.begin());
-      }
-      field_count = static_cast<int>(fields.size());
-      names_seen = true;
-      continue;
-    }
-    if (static_cast<int>(fields.size()) != field_count) {
-      throw ConfigError({located(path, number) + ": " + std::to_string(fields.size()) +
-                         " values, the column names give " + std::to_string(field_count)});
-    }
-    for (int c = 0; c < 5; ++c) {
-      const std::string& field = fields[column_of[c]];
-      char* end = nullptr;
-      const double value = std::strtod(field.c_str(), &end);
-      if (field.empty() || *end != '\0' || !std::isfinite(value)) {
-        throw ConfigError({located(path, number) + ": value '" + field + "' in column '" +
-                           kColumns[c] + "' is not a finite number"});
-      }
-      data[c].push_back(value);
-    }
-    lines.push_back(number);
-  }
-  if (distance_scale == 0.0) {
-    throw ConfigError(
-        {path + ": missing unit header; add a line '# units: distance=m irregularity=mm'"});
-  }
-  if (!names_seen) throw ConfigError({path + ": no column names and no data"});
-  std::vector<double>& distance = data[0];
-  for (std::size_t i = 1; i < distance.size(); ++i) {
-    if (!(distance[i] > distance[i - 1])) {
-      throw ConfigError({located(path, lines[i]) + ": distance " + formatValue(distance[i]) + " " +
-                         distance_unit + " does not increase (previous " +
-                         formatValue(distance[i - 1]) + " " + distance_unit + ")"});
+  ErrorCollector errors;
+  const CsvTable table = readCsvTable(path, measuredSchema(), errors);
+  if (errors.empty()) {
+    const std::vector<double>& distance = table.column("distance");
+    const double covered_m = distance.back() - distance.front();
+    if (covered_m < required_length_m) {
+      errors.add(path + ": the data cover " + formatValue(covered_m) +
+                 " m from the first row; the run needs " + formatValue(required_length_m) + " m");
     }
   }
-  if (distance.size() < 4) {
-    throw ConfigError({path + ": " + std::to_string(distance.size()) +
-                       " data rows; a measured irregularity needs at least 4"});
-  }
-  const double covered_m = (distance.back() - distance.front()) * distance_scale;
-  if (covered_m < required_length_m) {
-    throw ConfigError({path + ": the data cover " + formatValue(covered_m) +
-                       " m from the first row; the run needs " + formatValue(required_length_m) +
-                       " m"});
-  }
+  errors.throwIfAny();
+  std::vector<double> distance = table.column("distance");
   const double first = distance.front();
-  for (double& d : distance) d = (d - first) * distance_scale;
+  for (double& d : distance) d -= first;
+  const double covered_m = distance.back();
   const int intervals = static_cast<int>(distance.size()) - 1;
   const double spacing = covered_m / intervals;
-  std::array<std::vector<double>, 5> coefficients;
-  for (int c = 1; c < 5; ++c) {
-    for (double& value : data[c]) value *= value_scale;
-    coefficients[c] =
-        naturalBSplineCoefficients(resampleUniform(distance, data[c], spacing, intervals));
-  }
+  const auto channel = [&](const char* column) {
+    return naturalBSplineCoefficients(
+        resampleUniform(distance, table.column(column), spacing, intervals));
+  };
+  const std::vector<double> left_lateral = channel("left_lateral");
+  const std::vector<double> left_vertical = channel("left_vertical");
+  const std::vector<double> right_lateral = channel("right_lateral");
+  const std::vector<double> right_vertical = channel("right_vertical");
   std::vector<Node> nodes(intervals + 3);
   for (int n = 0; n < intervals + 3; ++n) {
-    nodes[n] = Node{coefficients[2][n], coefficients[1][n], coefficients[4][n], coefficients[3][n]};
+    nodes[n] = Node{left_lateral[n], left_vertical[n], right_lateral[n], right_vertical[n]};
   }
   return grid(std::move(nodes), spacing, false, options.start_m, options.lead_in_m);
 }

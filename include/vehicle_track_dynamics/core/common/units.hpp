@@ -1,6 +1,7 @@
 // Parsing of "value unit" strings from configuration files into SI values.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,10 @@ std::string siUnit(Dimension dimension);
 /// Unit strings accepted for a dimension, for error messages.
 std::vector<std::string> acceptedUnits(Dimension dimension);
 
+/// Factor from `symbol` to the SI unit of `dimension` ("mm" of a length: 1e-3); nothing when
+/// `symbol` is not one of acceptedUnits(dimension).
+std::optional<double> unitFactor(const std::string& symbol, Dimension dimension);
+
 /// Result of parsing a "value unit" string.
 struct ParsedQuantity {
   bool ok = false;
@@ -41,7 +46,8 @@ struct ParsedQuantity {
 /// Parses text such as "13700 kN/m" or "2.059e11 N/m^2" into SI. A count is a bare integer.
 ParsedQuantity parseQuantity(const std::string& text, Dimension dimension);
 
-/// Parses a bare finite number with nothing after it ("200", "1.0e-5").
+/// Parses a bare finite number with nothing after it ("200", "1.0e-5"); text that strtod
+/// reports out of range (ERANGE: overflow, or an inexact underflow) is rejected.
 ParsedQuantity parseNumber(const std::string& text);
 
 }  // namespace vtd

@@ -27,10 +27,11 @@ class Profile {
   /// side faces, the wheel's flange back) are kept in the polyline only.
   static constexpr double kMaxSlope = 10.0;
 
-  /// Reads a profile file (see docs/MODEL.md). Throws ConfigError naming the file, the line and
-  /// the reason: missing '# units:' or '# profile:' header, a kind other than `expected`, a
-  /// value that is not a number, fewer than 20 points, a lateral coordinate that is not
-  /// strictly monotonic, or a profile that does not cover the tread.
+  /// Reads a profile file (see docs/MODEL.md) with readCsvTable. Throws one ConfigError listing
+  /// every problem of the file with its line, column and value: missing '# units:' or
+  /// '# profile:' header, a kind other than `expected`, a value that is not a finite number or
+  /// lies outside [-1, 1] m, fewer than 20 points, a lateral coordinate that is not strictly
+  /// monotonic; then, for a readable file, a profile that does not cover the tread.
   static Profile load(const std::string& path, ProfileKind expected);
 
   /// Builds a profile from points in metres (strictly increasing y). `source` names it.

@@ -107,13 +107,16 @@ class TrackIrregularity {
                                         double length_m, std::uint64_t seed,
                                         const SpectrumOptions& options = {});
 
-  /// A measured irregularity from a CSV file: a '# units: distance=<m|km> irregularity=<m|mm>'
-  /// line, the column names distance,left_vertical,left_lateral,right_vertical,right_lateral
-  /// (any order), then rows of numbers. Distance increases strictly; the first row is at
+  /// A measured irregularity from a CSV file (read by readCsvTable): a
+  /// '# units: distance=<m|km> irregularity=<mm|m>' line, the column names
+  /// distance,left_vertical,left_lateral,right_vertical,right_lateral (any order, other columns
+  /// ignored), then rows of numbers. Distance increases strictly; the first row is at
   /// options.start_m. The data are resampled at their mean spacing by a natural cubic spline.
-  /// Throws ConfigError naming the file, the line and the reason: missing units header or
-  /// column names, a missing column, a value that is not a finite number, a distance that does
-  /// not increase, fewer than 4 rows, or data shorter than `required_length_m`.
+  /// Throws one ConfigError listing every problem of the file with its line, column and value:
+  /// missing units header or column names, a missing column, a row of another length, a value
+  /// that is not a finite number or is out of range (|distance| <= 1e9 m, |value| <= 1 m), a
+  /// distance that does not increase, fewer than 4 rows; then, for a readable file, data
+  /// shorter than `required_length_m`.
   static TrackIrregularity fromFile(const std::string& path, double required_length_m,
                                     const MeasuredOptions& options = {});
 
