@@ -13,6 +13,16 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-error=maybe-uninitialized)
 endif()
 
+# VTD_SANITIZE=ON: AddressSanitizer and UndefinedBehaviorSanitizer in every target, undefined
+# behaviour fatal, so that a test that meets either fails. For a separate Debug build directory
+# (README.md, "Build options"); off by default.
+option(VTD_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(VTD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Instruction set: x86-64-v3 (AVX2, FMA) where the building machine has it, as the binaries run
 # where they are built; VTD_TARGET_ARCH=baseline builds for any x86-64 (e.g. for a binary
 # package), and any other value is passed to -march as it is. No contraction into fused
@@ -188,6 +198,7 @@ if(CATKIN_ENABLE_TESTING)
       test_track_irregularity
       test_force_predictor
       test_coupling_iteration
+      test_csv_fuzz
       test_regression)
     catkin_add_gtest(${test_name} test/core/${test_name}.cpp)
     target_link_libraries(${test_name} vehicle_track_dynamics_tools
