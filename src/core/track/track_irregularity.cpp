@@ -5,6 +5,7 @@
 #include <cmath>
 #include <complex>
 #include <random>
+#include <unsupported/Eigen/FFT>
 
 #include "vehicle_track_dynamics/core/common/csv_table.hpp"
 #include "vehicle_track_dynamics/core/common/errors.hpp"
@@ -96,37 +97,6 @@ const CsvSchema& measuredSchema() {
     return s;
   }();
   return schema;
-}
-
-// In-place radix-2 FFT with the + sign, X_n = sum_k x_k exp(+2 pi i k n / N): the synthesis
-// direction. Twiddles are computed directly (no recurrence) to keep 1e-16 accuracy at 2^24.
-void inverseFft(std::vector<std::complex<double>>& data) {
-  const std::size_t n = data.size();
-  for (std::size_t i = 1, j = 0; i < n; ++i) {
-    std::size_t bit = n >> 1;
-    for (; j & bit; bit >>= 1) j ^= bit;
-    j ^= bit;
-    if (i < j) std::swap(data[i], data[j]);
-  }
-  std::vector<std::complex<double>> twiddle(n / 2);
-  for (std::size_t k = 0; k < n / 2; ++k) {
-    const double angle = 2.0 * kPi * static_cast<double>(k) / static_cast<double>(n);
-    twiddle[k] = {std::cos(angle), std::sin(angle)};
-  }
-  for (std::size_t length = 2; length <= n; length <<= 1) {
-    const std::size_t half = length / 2, stride = n / length;
-    for (std::size_t block = 0; block < n; block += length) {
-      for (std::size_t j = 0; j < half; ++j) {
-        const std::complex<double> w = twiddle[j * stride];
-        const std::complex<double> a = data[block + j], b = data[block + j + half];
-        // Written out: std::complex's operator* checks for NaN/Inf, four times slower here.
-        const std::complex<double> wb(w.real() * b.real() - w.imag() * b.imag(),
-                                      w.real() * b.imag() + w.imag() * b.real());
-        data[block + j] = a + wb;
-        data[block + j + half] = a - wb;
-      }
-    }
-  }
 }
 
 // Uniform cubic B-spline coefficients c_-1 .. c_M+1 interpolating values[0..M] with natural
@@ -334,7 +304,14 @@ TrackIrregularity TrackIrregularity::fromSpectrum(Spectrum spectrum, double lamb
   }
 
   std::vector<Node> nodes(intervals + 3, Node{0.0, 0.0, 0.0, 0.0});
-  std::vector<std::complex<double>> lines(intervals);
+  // Eigen's FFT from a half spectrum to a real sequence, unscaled: x_n sums the spectrum's
+  // conjugate-symmetric extension, so line k stored as L_k / 2 adds Re(L_k e^(+2 pi i k n / N)).
+  // The band's lines lie below N / 4 (the spacing is at most lambda_min / 4), short of Nyquist.
+  Eigen::FFT<double> fft;
+  fft.SetFlag(Eigen::FFT<double>::Unscaled);
+  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+  std::vector<std::complex<double>> lines(intervals / 2 + 1);
+  std::vector<double> sample(intervals);
   const std::array<IrregularityComponent, 4> components{
       IrregularityComponent::kVerticalProfile, IrregularityComponent::kAlignment,
       IrregularityComponent::kCrossLevel, IrregularityComponent::kGauge};
@@ -362,16 +339,16 @@ TrackIrregularity TrackIrregularity::fromSpectrum(Spectrum spectrum, double lamb
       // function (4 + 2 cos theta) / 6 at this line.
       const double theta = 2.0 * kPi * static_cast<double>(k) / static_cast<double>(intervals);
       const double prefilter = 6.0 / (4.0 + 2.0 * std::cos(theta));
-      lines[k] = std::polar(amplitude * prefilter, phase);
+      lines[k] = std::polar(0.5 * amplitude * prefilter, phase);
     }
-    inverseFft(lines);
+    fft.inv(sample, lines, static_cast<Eigen::Index>(intervals));
     // Profile and alignment go to both rails, half the cross level and gauge with +- sign.
     const double left = index < 2 ? 1.0 : 0.5, right = index < 2 ? 1.0 : -0.5;
     const bool vertical = component == IrregularityComponent::kVerticalProfile ||
                           component == IrregularityComponent::kCrossLevel;
     for (std::size_t n = 0; n < intervals + 3; ++n) {
       // Storage index n holds c_(n-1); the sample is periodic, so c_-1 = c_(M-1) and so on.
-      const double c = lines[(n + intervals - 1) % intervals].real();
+      const double c = sample[(n + intervals - 1) % intervals];
       Node& node = nodes[n];
       if (vertical) {
         node.left_vertical += left * c;
