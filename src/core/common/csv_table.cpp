@@ -98,6 +98,7 @@ const CsvUnitGroup* findGroup(const CsvSchema& schema, const std::string& name) 
 // A schema that names a unit group it does not declare, or a symbol of no unit, is a
 // programming error, not a problem of the file.
 void checkSchema(const CsvSchema& schema) {
+  if (schema.columns.empty()) throw std::logic_error("CSV schema: no columns");
   for (const CsvUnitGroup& group : schema.unit_groups) {
     if (group.symbols.empty()) throw std::logic_error("CSV schema: unit group without symbols");
     for (const std::string& symbol : group.symbols) {
