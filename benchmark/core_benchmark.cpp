@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <string>
 
 #include "vehicle_track_dynamics/core/common/worker_team.hpp"
 #include "vehicle_track_dynamics/core/coupling/simulation.hpp"
@@ -200,4 +201,14 @@ BENCHMARK(BM_WorkerTeamHandOff)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// The constants the report's prose quotes go into the JSON's context, so that it computes them.
+int main(int argc, char** argv) {
+  benchmark::AddCustomContext("time_step_s", std::to_string(kTimeStep));
+  benchmark::AddCustomContext("steps_per_iteration", std::to_string(kStepsPerIteration));
+  benchmark::AddCustomContext("wheels", std::to_string(kWheels));
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

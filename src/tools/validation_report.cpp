@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -395,9 +396,10 @@ int runValidationReport(int argc, char** argv) {
     std::cout << validation::fastsimConvergenceMarkdown() << "\n";
     coupledSection();
     return kExitOk;
-  } catch (const Error& error) {
+  } catch (const std::exception& error) {
+    // The report runs simulations: a bad file is bad input (2), a failed run a failure (3).
     std::cerr << "validation_report: " << error.what() << "\n";
-    return kExitBadInput;
+    return exitCodeOf(error, RunPhase::kRunning);
   }
 }
 

@@ -180,6 +180,47 @@ TEST(Layering, SimulateIsRosFree) {
   EXPECT_EQ(checked, 4);
 }
 
+// Every file that ARCHITECTURE.md's "Where to change what" names exists: given with its folder
+// (under the package, include/vehicle_track_dynamics/, src/ or the Python package's folder), or by
+// its name alone somewhere in
+// the tree. "x.hpp/.cpp" names both files.
+TEST(Layering, TheTreeHasEveryFileTheChangeTableNames) {
+  const fs::path root(VTD_SOURCE_DIR);
+  const std::string doc = read(root / "docs" / "ARCHITECTURE.md");
+  const size_t from = doc.find("## Where to change what");
+  ASSERT_NE(from, std::string::npos);
+  const std::string table = doc.substr(from, doc.find("\n## ", from + 1) - from);
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(root)) {
+    if (entry.is_regular_file()) names.insert(entry.path().filename().string());
+  }
+  for (const char* top :
+       {"include", "src", "test", "scripts", "config", "msg", "launch", "cmake"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(root / top)) {
+      if (entry.is_regular_file()) names.insert(entry.path().filename().string());
+    }
+  }
+  static const std::regex file(
+      R"(`((?:[A-Za-z0-9_-]+/)*[A-Za-z0-9_-]+\.(hpp|cpp|py|yaml|msg|launch|txt|json|cmake))(/\.cpp)?`)");
+  int named = 0;
+  for (auto it = std::sregex_iterator(table.begin(), table.end(), file);
+       it != std::sregex_iterator(); ++it) {
+    std::vector<std::string> files = {(*it)[1]};
+    if ((*it)[3].matched) files.push_back(files[0].substr(0, files[0].size() - 4) + ".cpp");
+    for (const std::string& name : files) {
+      ++named;
+      const bool found = name.find('/') == std::string::npos
+                             ? names.count(name) == 1
+                             : fs::exists(root / name) ||
+                                   fs::exists(root / "include/vehicle_track_dynamics" / name) ||
+                                   fs::exists(root / "src" / name) ||
+                                   fs::exists(root / "src/vehicle_track_dynamics" / name);
+      EXPECT_TRUE(found) << "docs/ARCHITECTURE.md names " << name << ", which is not in the tree";
+    }
+  }
+  EXPECT_GT(named, 30);
+}
+
 TEST(Layering, TheCoreIsSplitByDomainWithoutFriends) {
   static const std::regex friend_declaration(R"(^\s*friend\s+(class|struct)\b)");
   for (const fs::path& path : sources()) {
