@@ -43,7 +43,7 @@ elseif(NOT VTD_TARGET_ARCH STREQUAL "baseline")
 endif()
 
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag std_msgs geometry_msgs std_srvs
-  visualization_msgs tf2_ros message_generation)
+  visualization_msgs tf2_ros message_generation dynamic_reconfigure)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -65,12 +65,14 @@ add_message_files(FILES
   VehicleState.msg
   SolverStatus.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+# The simulator node's live parameters (SimulatorConfig.h).
+generate_dynamic_reconfigure_options(cfg/Simulator.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vehicle_track_dynamics_core vehicle_track_dynamics_ros
   CATKIN_DEPENDS roscpp rosbag std_msgs geometry_msgs std_srvs visualization_msgs tf2_ros
-    message_runtime
+    message_runtime dynamic_reconfigure
   DEPENDS EIGEN3
 )
 

@@ -19,6 +19,7 @@
   <depend>std_srvs</depend>
   <depend>visualization_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>dynamic_reconfigure</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <build_depend>eigen</build_depend>

@@ -2,10 +2,12 @@
 # CMakeLists.txt after catkin_package() and the vehicle_track_dynamics_ros library.
 
 add_library(vehicle_track_dynamics_node
+  src/ros/live_parameters.cpp
   src/ros/recording_queue.cpp
   src/ros/simulator_node.cpp
   src/ros/visualizer.cpp)
 target_link_libraries(vehicle_track_dynamics_node PUBLIC vehicle_track_dynamics_ros)
+add_dependencies(vehicle_track_dynamics_node ${PROJECT_NAME}_gencfg)
 target_compile_definitions(vehicle_track_dynamics_node PRIVATE
   VTD_DEFAULT_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/config/scenarios/paper_periodic_alignment.yaml")
 find_package(Threads REQUIRED)

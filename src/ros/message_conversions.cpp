@@ -56,7 +56,7 @@ void toMessage(const Simulation& simulation, const SimulationState& state,
                vehicle_track_dynamics::WheelsetStates& message) {
   stamp(state, message.header);
   message.distance_m = simulation.distance(state);
-  message.speed_mps = simulation.scenario().speed_mps;
+  message.speed_mps = state.conditions.speed_mps;
   message.wheelsets.resize(dof::kWheelsets);
   const VehicleState& s = state.vehicle;
   for (int w = 0; w < dof::kWheelsets; ++w) {
@@ -81,6 +81,7 @@ void toMessage(const Simulation& simulation, const SimulationState& state,
 void toMessage(const Simulation&, const SimulationState& state,
                vehicle_track_dynamics::WheelRailContacts& message) {
   stamp(state, message.header);
+  message.friction_coefficient = state.conditions.friction_coefficient;
   message.contacts.resize(kWheels);
   for (int i = 0; i < kWheels; ++i) {
     const WheelContact& c = state.contacts[i];
@@ -118,7 +119,7 @@ void toMessage(const Simulation& simulation, const SimulationState& state,
                vehicle_track_dynamics::VehicleState& message) {
   stamp(state, message.header);
   message.distance_m = simulation.distance(state);
-  message.speed_mps = simulation.scenario().speed_mps;
+  message.speed_mps = state.conditions.speed_mps;
   const auto& offsets = simulation.models().vehicle.wheelsetOffsets();
   fillBody(state, dof::kCarBody, "car_body", state.vehicle_centre_x_m, message.car_body);
   message.frames.resize(2);

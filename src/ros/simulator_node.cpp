@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <thread>
 
 #include "vehicle_track_dynamics/core/common/errors.hpp"
 #include "vehicle_track_dynamics/core/common/exit_code.hpp"
 #include "vehicle_track_dynamics/core/coupling/coupling_iteration.hpp"
+#include "vehicle_track_dynamics/core/coupling/step_limit.hpp"
 
 #ifndef VTD_DEFAULT_SCENARIO
 #define VTD_DEFAULT_SCENARIO "config/scenarios/periodic_alignment.yaml"
@@ -119,19 +121,12 @@ double seconds(std::chrono::steady_clock::duration d) {
 }  // namespace
 
 const std::vector<std::string>& simulatorParameterNames() {
-  static const std::vector<std::string> names = {"scenario",
-                                                 "real_time_factor",
-                                                 "loop",
-                                                 "record",
-                                                 "bag",
-                                                 "bag_rate_hz",
-                                                 "bag_lz4",
-                                                 "bag_queue_size",
-                                                 "wheelsets_rate_hz",
-                                                 "contacts_rate_hz",
-                                                 "vehicle_rate_hz",
-                                                 "solver_rate_hz",
-                                                 "clock_rate_hz"};
+  static const std::vector<std::string> names = {
+      "scenario", "real_time_factor", "loop", "record", "bag", "bag_rate_hz", "bag_lz4",
+      "bag_queue_size", "wheelsets_rate_hz", "contacts_rate_hz", "vehicle_rate_hz",
+      "solver_rate_hz", "clock_rate_hz",
+      // live parameters (cfg/Simulator.cfg)
+      "mu", "speed_mps", "speed_ramp_mps2"};
   return names;
 }
 
@@ -253,7 +248,40 @@ SimulatorNode::SimulatorNode(ros::NodeHandle node, const SimulatorOptions& optio
   resume_server_ = node_.advertiseService("resume", &SimulatorNode::resumeService, this);
   reset_server_ = node_.advertiseService("reset", &SimulatorNode::resetService, this);
   monitor_timer_ = node_.createWallTimer(ros::WallDuration(1.0), &SimulatorNode::monitor, this);
+  live_ = std::make_unique<LiveParameters>(
+      ros::NodeHandle("~"), state_.controls, options_.real_time_factor,
+      [this](double speed_mps) { return speedRefusal(speed_mps); });
   spinner_ = std::make_unique<ros::AsyncSpinner>(1);
+}
+
+std::string SimulatorNode::speedRefusal(double speed_mps) const {
+  std::ostringstream why;
+  if (scenario_.solver.integrator == IntegratorKind::kZhai && scenario_.solver.stability_check) {
+    // The creep forces' damping grows as the speed falls, and with it Zhai's step limit shrinks.
+    const WheelRailContactModel contact(models_->vehicle, models_->track, models_->geometry,
+                                        wheelRailContactSettings(models_->track.parameters()));
+    const StepLimits limits =
+        zhaiStepLimits(models_->vehicle, models_->track, contact, speed_mps, 1.0);
+    if (scenario_.dt_s > limits.limit_s) {
+      why << "Zhai's step limit at " << speed_mps << " m/s is " << limits.limit_s << " s ("
+          << limits.governing() << "), below dt_s = " << scenario_.dt_s << " s";
+      return why.str();
+    }
+  }
+  const IrregularityType type = scenario_.irregularity.type;
+  if (type == IrregularityType::kSpectrum || type == IrregularityType::kFile) {
+    // The irregularity covers the scenario's distance; faster, the rest of the run would
+    // leave it.
+    const double remaining_s = std::max(0.0, scenario_.duration_s - simulated_time_s_.load());
+    const double covered_m = scenario_.speed_mps * scenario_.duration_s;
+    const double needed_m = distance_m_.load() + speed_mps * remaining_s;
+    if (needed_m > covered_m) {
+      why << "the irregularity covers " << covered_m << " m and the rest of the run at "
+          << speed_mps << " m/s would need " << needed_m << " m";
+      return why.str();
+    }
+  }
+  return "";
 }
 
 SimulatorNode::~SimulatorNode() {
@@ -307,6 +335,7 @@ int SimulatorNode::run() {
         restart("end of scenario, looping");
         continue;
       }
+      live_->takeControls(state_.controls);
       simulation_->step(state_);
       const long n = state_.vehicle.step;
       publishDue(n);
@@ -333,11 +362,13 @@ void SimulatorNode::restart(const char* why) {
     ROS_INFO("%s: the bag holds the first pass only", why);
   }
   state_ = simulation_->initialState();
+  state_.controls = live_->controls();  // a restart keeps the live parameters
   reset_requested_.store(false, std::memory_order_release);
   pace_base_wall_ = measure_wall_ = Clock::now();
   pace_base_time_s_ = measure_time_s_ = state_.vehicle.time_s;
   measure_step_ = state_.vehicle.step;
   simulated_time_s_ = state_.vehicle.time_s;
+  distance_m_ = 0.0;
   ROS_INFO("%s: simulation time back to 0", why);
 }
 
@@ -381,6 +412,7 @@ void SimulatorNode::pace() {
   const Clock::time_point now = Clock::now();
   const double time_s = state_.vehicle.time_s;
   simulated_time_s_.store(time_s, std::memory_order_relaxed);
+  distance_m_.store(simulation_->distance(state_), std::memory_order_relaxed);
   const double measured_s = seconds(now - measure_wall_);
   if (measured_s >= kMeasureIntervalS) {
     achieved_factor_.store((time_s - measure_time_s_) / measured_s, std::memory_order_relaxed);
@@ -390,7 +422,13 @@ void SimulatorNode::pace() {
     measure_time_s_ = time_s;
     measure_step_ = state_.vehicle.step;
   }
-  const double factor = options_.real_time_factor;
+  bool factor_changed = false;
+  const double factor = live_->realTimeFactor(factor_changed);
+  if (factor_changed) {
+    // A new factor paces from now on.
+    pace_base_wall_ = now;
+    pace_base_time_s_ = time_s;
+  }
   if (factor <= 0.0) return;
   const Clock::time_point due =
       pace_base_wall_ + std::chrono::duration_cast<Clock::duration>(
@@ -476,7 +514,7 @@ void SimulatorNode::monitor(const ros::WallTimerEvent&) {
   if (paused_.load()) return;
   const Clock::time_point now = Clock::now();
   const double achieved = achieved_factor_.load(std::memory_order_relaxed);
-  const double wanted = options_.real_time_factor;
+  const double wanted = live_->requestedRealTimeFactor();
   if (wanted > 0.0 && achieved > 0.0 && achieved < 0.95 * wanted &&
       (!slow_warned_ || seconds(now - last_slow_warning_) >= kSlowWarningIntervalS)) {
     ROS_WARN("cannot keep up with real_time_factor %g: achieved %.3f; carrying on", wanted,

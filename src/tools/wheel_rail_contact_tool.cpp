@@ -399,6 +399,7 @@ Table quasistaticTable(const WheelRailGeometry& geometry, const Options& o) {
   const Eigen::Vector3d axle(-sy * cr, cy * cr, sr);
   kinematics.angular_velocity_radps = (o.speed_mps / o.nominal_wheel_radius_m) * axle;
   kinematics.speed_mps = o.speed_mps;
+  kinematics.friction_coefficient = o.friction_coefficient;
 
   const double hertz_constant = hertzConstant(o.nominal_wheel_radius_m);
   Table table;

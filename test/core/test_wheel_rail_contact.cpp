@@ -51,6 +51,7 @@ Fixture& fixture() {
 WheelRailContactModel::WheelKinematics rolling(double speed, double spin_radius) {
   WheelRailContactModel::WheelKinematics k;
   k.speed_mps = speed;
+  k.friction_coefficient = WheelRailContactSettings{}.friction_coefficient;
   k.velocity_mps = {speed, 0.0, 0.0};
   k.angular_velocity_radps = {0.0, speed / spin_radius, 0.0};
   return k;

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "vehicle_track_dynamics/core/coupling/simulation.hpp"
+#include "vehicle_track_dynamics/ros/live_parameters.hpp"
 #include "vehicle_track_dynamics/ros/message_conversions.hpp"
 #include "vehicle_track_dynamics/ros/realtime_publisher.hpp"
 #include "vehicle_track_dynamics/ros/recording_queue.hpp"
@@ -84,6 +85,9 @@ class SimulatorNode {
   bool resumeService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response);
   bool resetService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response);
   void monitor(const ros::WallTimerEvent&);
+  /// Why the run cannot go on at `speed_mps` (empty when it can): Zhai's step limit at that
+  /// speed, and the irregularity built for the scenario's length.
+  std::string speedRefusal(double speed_mps) const;
 
   using Clock = std::chrono::steady_clock;
 
@@ -105,6 +109,7 @@ class SimulatorNode {
   std::unique_ptr<RealtimePublisher<vehicle_track_dynamics::VehicleState>> vehicle_;
   std::unique_ptr<RealtimePublisher<vehicle_track_dynamics::SolverStatus>> solver_;
   std::unique_ptr<RecordingQueue> recording_;
+  std::unique_ptr<LiveParameters> live_;
 
   ros::ServiceServer pause_server_, resume_server_, reset_server_;
   ros::WallTimer monitor_timer_;
@@ -126,6 +131,7 @@ class SimulatorNode {
   std::atomic<double> achieved_factor_{0.0};
   std::atomic<double> steps_per_second_{0.0};
   std::atomic<double> simulated_time_s_{0.0};
+  std::atomic<double> distance_m_{0.0};  // run by the car body, for the live speed's check
   Clock::time_point last_slow_warning_, last_progress_;
   bool slow_warned_ = false;
 };

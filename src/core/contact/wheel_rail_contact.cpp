@@ -130,8 +130,9 @@ double WheelRailContactModel::creepDampingRate(const ContactGeometry& g, double 
 }
 
 WheelRailContactModel::WheelKinematics WheelRailContactModel::kinematicsOf(
-    int wheel, const VehicleState& vehicle, const TrackState& track, double speed_mps,
-    const ModeShapes& wheel_shapes, const IrregularitySet& irregularity) const {
+    int wheel, const VehicleState& vehicle, const TrackState& track,
+    const RunConditions& conditions, const ModeShapes& wheel_shapes,
+    const IrregularitySet& irregularity) const {
   using namespace vehicle_dof;
   const int body = wheelsetBody(wheel / 2);
   WheelsetPose pose;
@@ -139,14 +140,16 @@ WheelRailContactModel::WheelKinematics WheelRailContactModel::kinematicsOf(
   pose.yaw_rad = vehicle.x(index(body, kYaw));
   const RailSectionMotion rail =
       track_.railMotion(track, static_cast<RailSide>(wheel % 2), wheel_shapes.row(wheel / 2));
-  return kinematicsOf(wheel, vehicle, rail, speed_mps, irregularity,
+  return kinematicsOf(wheel, vehicle, rail, conditions, irregularity,
                       WheelRailGeometry::PoseTrig::of(pose));
 }
 
 WheelRailContactModel::WheelKinematics WheelRailContactModel::kinematicsOf(
-    int wheel, const VehicleState& vehicle, const RailSectionMotion& rail, double speed_mps,
-    const IrregularitySet& irregularity, const WheelRailGeometry::PoseTrig& trig) const {
+    int wheel, const VehicleState& vehicle, const RailSectionMotion& rail,
+    const RunConditions& conditions, const IrregularitySet& irregularity,
+    const WheelRailGeometry::PoseTrig& trig) const {
   using namespace vehicle_dof;
+  const double speed_mps = conditions.speed_mps;
   const int w = wheel / 2;
   const int body = wheelsetBody(w);
   WheelKinematics k;
@@ -171,6 +174,7 @@ WheelRailContactModel::WheelKinematics WheelRailContactModel::kinematicsOf(
                          rail.vertical_mps + j.vertical_rate_mps};
   k.rail_roll_rate_radps = rail.roll_radps;
   k.speed_mps = speed_mps;
+  k.friction_coefficient = conditions.friction_coefficient;
   return k;
 }
 
@@ -269,7 +273,7 @@ void WheelRailContactModel::patchContact(const ContactGeometry& geometry, const 
   const Flexibilities flexibilities = kalkerFlexibilitiesClamped(
       c.ellipse, shear_modulus_pa_, settings_.material.poisson_ratio, &c.coefficients_clamped);
   c.creep_forces = fastsim_.evaluate(c.ellipse, c.normal_force_n, c.creepages,
-                                     settings_.friction_coefficient, flexibilities);
+                                     k.friction_coefficient, flexibilities);
   c.creep_damping_rate_per_s =
       creepDampingRate(g, c.ellipse, flexibilities, x_c, y_c, running_speed);
   c.normal_force_on_wheel_n = c.normal_force_n * z_c;
@@ -282,7 +286,8 @@ void WheelRailContactModel::setReference(const VehicleState& vehicle, const Trac
                                          const ModeShapes& wheel_shapes,
                                          const IrregularitySet& irregularity) {
   for (int wheel = 0; wheel < kWheels; ++wheel) {
-    const WheelKinematics k = kinematicsOf(wheel, vehicle, track, 0.0, wheel_shapes, irregularity);
+    const WheelKinematics k = kinematicsOf(
+        wheel, vehicle, track, {0.0, settings_.friction_coefficient}, wheel_shapes, irregularity);
     const WheelSide side = static_cast<WheelSide>(wheel % 2);
     const ContactBranches branches = geometry_.solveBranches(side, k.pose, k.rail);
     const ContactGeometry& g = branches.branch[0];
@@ -355,7 +360,8 @@ void WheelRailContactModel::evaluateContacts(const VehicleState& vehicle, const 
                                              WheelContactSet& contacts) const {
   RailMotionSet rails;
   railMotions(track, wheel_shapes, rails);
-  evaluateWheelsets(vehicle, rails, speed_mps, irregularity, contacts, 0, 1);
+  evaluateWheelsets(vehicle, rails, {speed_mps, settings_.friction_coefficient}, irregularity,
+                    contacts, 0, 1);
 }
 
 void WheelRailContactModel::railMotions(const TrackState& track, const ModeShapes& wheel_shapes,
@@ -365,11 +371,9 @@ void WheelRailContactModel::railMotions(const TrackState& track, const ModeShape
   }
 }
 
-void WheelRailContactModel::evaluateWheelsets(const VehicleState& vehicle,
-                                              const RailMotionSet& rails, double speed_mps,
-                                              const IrregularitySet& irregularity,
-                                              WheelContactSet& contacts, int first,
-                                              int stride) const {
+void WheelRailContactModel::evaluateWheelsets(
+    const VehicleState& vehicle, const RailMotionSet& rails, const RunConditions& conditions,
+    const IrregularitySet& irregularity, WheelContactSet& contacts, int first, int stride) const {
   using namespace vehicle_dof;
   for (int w = first; w < kWheelsets; w += stride) {
     // The trig of the wheelset's roll and yaw, once for both wheels and all three uses
@@ -381,7 +385,7 @@ void WheelRailContactModel::evaluateWheelsets(const VehicleState& vehicle,
     for (const WheelSide side : {WheelSide::kLeft, WheelSide::kRight}) {
       const int wheel = 2 * w + static_cast<int>(side);
       const WheelKinematics k =
-          kinematicsOf(wheel, vehicle, rails[wheel], speed_mps, irregularity, trig);
+          kinematicsOf(wheel, vehicle, rails[wheel], conditions, irregularity, trig);
       wheelContact(side, k, reference_gap_m_[wheel], static_penetration_m_[wheel], trig,
                    contacts[wheel]);
       contacts[wheel].rail = rails[wheel];

@@ -25,6 +25,7 @@ struct ScenarioFile {
   double dt_s = 1e-5;
   double lead_in_m = 0.0;
   double initial_wheelset_lateral_m = 0.0;
+  double speed_ramp_mps2 = 0.5;
   std::string irregularity_type = "none";
   double irregularity_start_m = 0.0;
   double lateral_amplitude_m = 0.0;
@@ -69,6 +70,9 @@ const ParameterTable<ScenarioFile>& scenarioTable() {
     t.addNumber("dt_s", &F::dt_s, "s", 1.0, Range::openClosed(0.0, 1e-3),
                 "time step, or auto: the largest step 1 / (n output.rate_hz) within 0.9 of "
                 "Zhai's stability limit at 1.25 times the static wheel loads");
+    t.addNumber("speed_ramp_mps2", &F::speed_ramp_mps2, "m/s^2", 1.0, Range::openClosed(0.0, 5.0),
+                "acceleration of a live speed change (the node's speed_mps); the model has no "
+                "longitudinal dynamics, so the speed is prescribed");
     t.addNumber("lead_in_m", &F::lead_in_m, "m", 1.0, Range::closed(0.0, 1e5),
                 "fade-in length of the irregularity; statistics start after it");
     t.addNumber("initial.wheelset_lateral_m", &F::initial_wheelset_lateral_m, "m", 1.0,
@@ -238,6 +242,7 @@ LoadedScenario loadScenarioAndModels(const std::string& path,
   s.automatic_time_step = automatic_step;
   s.lead_in_m = file.lead_in_m;
   s.initial_wheelset_lateral_m = file.initial_wheelset_lateral_m;
+  s.speed_ramp_mps2 = file.speed_ramp_mps2;
   s.output_rate_hz = file.output_rate_hz;
   if (!automatic_step && file.output_rate_hz * file.dt_s > 1.0 + 1e-9) {
     errors.add(locate(document, "output.rate_hz") + ": value " + formatValue(file.output_rate_hz) +

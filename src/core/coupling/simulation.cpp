@@ -58,6 +58,9 @@ Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario)
   const VehicleModel& vehicle = models_.vehicle;
   const TrackModel& track = models_.track;
   SimulationState& state = initial_state_;
+  state.conditions = {scenario.speed_mps, contact_.settings().friction_coefficient};
+  state.controls = {scenario.speed_mps, scenario.speed_ramp_mps2,
+                    contact_.settings().friction_coefficient};
   state.vehicle = vehicle.equilibriumState();
   // Track coordinate 0 is where the leading wheelset starts, so that an irregularity starting
   // at x >= 0 lies ahead of every wheel at t = 0.
@@ -93,13 +96,13 @@ Simulation::Simulation(const ScenarioModels& models, const Scenario& scenario)
   for (int w = 0; w < vehicle_dof::kWheelsets; ++w) {
     const int body = vehicle_dof::wheelsetBody(w);
     state.vehicle.v(vehicle_dof::index(body, vehicle_dof::kPitch)) =
-        scenario_.speed_mps / centred_radius -
-        scenario_.speed_mps / vehicle.parameters().nominal_wheel_radius_m;
+        state.conditions.speed_mps / centred_radius -
+        state.conditions.speed_mps / vehicle.parameters().nominal_wheel_radius_m;
     state.vehicle.x(vehicle_dof::index(body, vehicle_dof::kLateral)) =
         scenario_.initial_wheelset_lateral_m;
   }
-  models_.irregularity.atWheels(positions.data(), vehicle_dof::kWheelsets, scenario_.speed_mps,
-                                state.irregularity.data());
+  models_.irregularity.atWheels(positions.data(), vehicle_dof::kWheelsets,
+                                state.conditions.speed_mps, state.irregularity.data());
   evaluateContacts(state);
   state.applied = state.contacts;
   state.converged = channelsOf(state.contacts);
@@ -128,7 +131,14 @@ ForceChannels Simulation::channelsOf(const WheelContactSet& contacts) {
 }
 
 void Simulation::advanceKinematics(SimulationState& state) const {
-  const double next_centre = state.vehicle_centre_x_m + scenario_.speed_mps * scenario_.dt_s;
+  // The controls take effect at the step's start; the speed moves toward its target by at most
+  // the ramp's change in one step.
+  RunConditions& now = state.conditions;
+  const double largest_change = state.controls.speed_ramp_mps2 * scenario_.dt_s;
+  now.speed_mps +=
+      std::clamp(state.controls.target_speed_mps - now.speed_mps, -largest_change, largest_change);
+  now.friction_coefficient = state.controls.friction_coefficient;
+  const double next_centre = state.vehicle_centre_x_m + now.speed_mps * scenario_.dt_s;
   // The window moves before the step (it reprojects x, v, a and a_prev of t_{n-1}), so that
   // Newmark's predictors, formed next, are already in the new window's basis.
   models_.track.followVehicle(state.track, next_centre);
@@ -147,7 +157,7 @@ void Simulation::advanceKinematics(SimulationState& state) const {
   for (int w = 0; w < vehicle_dof::kWheelsets; ++w) positions[w] = wheelsetX(state, w);
   models_.track.modeShapes(state.track, positions.data(), vehicle_dof::kWheelsets,
                            state.wheel_shapes);
-  models_.irregularity.atWheels(positions.data(), vehicle_dof::kWheelsets, scenario_.speed_mps,
+  models_.irregularity.atWheels(positions.data(), vehicle_dof::kWheelsets, now.speed_mps,
                                 state.irregularity.data());
   if (newmark != nullptr) {
     newmark->track.freeRailMotions(state.track_predictor, state.wheel_shapes,
@@ -163,7 +173,7 @@ void Simulation::evaluateContacts(SimulationState& state) const {
 
 void Simulation::evaluateContactsAt(SimulationState& state, const RailMotionSet& rails) const {
   if (team_->size() == 1) {
-    contact_.evaluateWheelsets(state.vehicle, rails, scenario_.speed_mps, state.irregularity,
+    contact_.evaluateWheelsets(state.vehicle, rails, state.conditions, state.irregularity,
                                state.contacts, 0, 1);
     return;
   }
@@ -181,9 +191,9 @@ void Simulation::evaluateContactsAt(SimulationState& state, const RailMotionSet&
         Context& c = *static_cast<Context*>(opaque);
         const SimulationState& s = *c.state;
         try {
-          c.simulation->contact_.evaluateWheelsets(
-              s.vehicle, c.rails, c.simulation->scenario_.speed_mps, s.irregularity,
-              c.state->contacts, member, c.simulation->team_->size());
+          c.simulation->contact_.evaluateWheelsets(s.vehicle, c.rails, s.conditions, s.irregularity,
+                                                   c.state->contacts, member,
+                                                   c.simulation->team_->size());
         } catch (...) {
           c.errors[member] = std::current_exception();
         }
@@ -197,7 +207,8 @@ void Simulation::evaluateContactsAt(SimulationState& state, const RailMotionSet&
 void Simulation::assembleVehicleForces(const WheelContactSet& wheels,
                                        SimulationState& state) const {
   contact_.assembleForces(wheels, state.vehicle_centre_x_m, state.vehicle_force, state.rail_loads);
-  models_.vehicle.addGyroscopicForces(state.vehicle.v, scenario_.speed_mps, state.vehicle_force);
+  models_.vehicle.addGyroscopicForces(state.vehicle.v, state.conditions.speed_mps,
+                                      state.vehicle_force);
 }
 
 void Simulation::assembleForces(const WheelContactSet& wheels, SimulationState& state) const {

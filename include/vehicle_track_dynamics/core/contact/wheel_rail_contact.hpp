@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 
 #include "vehicle_track_dynamics/core/contact/contact_geometry.hpp"
 #include "vehicle_track_dynamics/core/contact/contact_table.hpp"
@@ -28,6 +29,13 @@ struct WheelRailContactSettings {
   /// epsilon (m): where the gap has two nearly equal minima, the second's forces get the weight
   /// 1 / (1 + exp((g_2 - g_1) / epsilon)) and the first's the rest; 0 keeps the lowest only.
   double branch_blend_gap_m = 0.5e-6;
+};
+
+/// What a run may change from step to step (the node's live parameters): the running speed and
+/// the wheel-rail friction coefficient.
+struct RunConditions {
+  double speed_mps = 0.0;
+  double friction_coefficient = 0.35;
 };
 
 /// The contact settings a track file gives: friction, Poisson's ratio and epsilon.
@@ -107,9 +115,10 @@ class WheelRailContactModel {
                    RailMotionSet& rails) const;
   /// The rest of evaluateContacts() for the wheelsets first, first + stride, ... only (both
   /// wheels of each): wheelsets are independent, so threads may share them out.
-  void evaluateWheelsets(const VehicleState& vehicle, const RailMotionSet& rails, double speed_mps,
-                         const IrregularitySet& irregularity, WheelContactSet& contacts, int first,
-                         int stride) const;
+  /// The run's conditions replace the settings' friction coefficient.
+  void evaluateWheelsets(const VehicleState& vehicle, const RailMotionSet& rails,
+                         const RunConditions& conditions, const IrregularitySet& irregularity,
+                         WheelContactSet& contacts, int first, int stride) const;
 
   /// The force vectors of Eq. (7)-(10) and (17)-(18) from the wheels' forces and moments as they
   /// stand in `contacts` (the second half of evaluate()). The coupling iteration calls it with
@@ -127,6 +136,8 @@ class WheelRailContactModel {
     Eigen::Vector3d rail_velocity_mps = Eigen::Vector3d::Zero();  ///< twist centre
     double rail_roll_rate_radps = 0.0;
     double speed_mps = 0.0;
+    /// Wheel-rail friction coefficient; NaN until set, which the creep-force law rejects.
+    double friction_coefficient = std::numeric_limits<double>::quiet_NaN();
   };
   /// The vertical penetration is static_penetration_m - (gap - reference_gap_m); the normal
   /// compression is that times cos(contact angle).
@@ -144,13 +155,14 @@ class WheelRailContactModel {
 
  private:
   WheelRailContactModel::WheelKinematics kinematicsOf(int wheel, const VehicleState& vehicle,
-                                                      const TrackState& track, double speed_mps,
+                                                      const TrackState& track,
+                                                      const RunConditions& conditions,
                                                       const ModeShapes& wheel_shapes,
                                                       const IrregularitySet& irregularity) const;
   // The same from the rail's motion under the wheel and the trig of the wheelset's roll and
   // yaw, both shared by the two wheels of a wheelset.
   WheelKinematics kinematicsOf(int wheel, const VehicleState& vehicle,
-                               const RailSectionMotion& rail, double speed_mps,
+                               const RailSectionMotion& rail, const RunConditions& conditions,
                                const IrregularitySet& irregularity,
                                const WheelRailGeometry::PoseTrig& trig) const;
   // wheelContact() with the trig of k.pose given, written into `contact`.

@@ -75,6 +75,8 @@ struct Scenario {
   double lead_in_m = 0.0;
   /// Initial lateral displacement of every wheelset (m, + left): the stability test's kick.
   double initial_wheelset_lateral_m = 0.0;
+  /// Acceleration of a speed change during the run (m/s^2; RunControls::speed_ramp_mps2).
+  double speed_ramp_mps2 = 0.5;
   IrregularitySettings irregularity;
   SolverSettings solver;
   double output_rate_hz = 1000.0;  ///< samples per second of simulated time in CSV and bag

@@ -44,8 +44,20 @@ constexpr double kMaxCreepGrowth = 100.0;
 /// "Q_1L_N"-style name of a channel, for messages.
 std::string channelName(int channel);
 
+/// Inputs a front end may change between steps (the node's live parameters), as MuJoCo's
+/// controls live in its data: the run ramps its speed toward target_speed_mps at
+/// speed_ramp_mps2 (the model has no longitudinal dynamics: the speed is prescribed) and uses
+/// friction_coefficient from the next step on.
+struct RunControls {
+  double target_speed_mps = 0.0;
+  double speed_ramp_mps2 = 0.5;
+  double friction_coefficient = 0.35;
+};
+
 /// Full state of the coupled run.
 struct SimulationState {
+  RunControls controls;      ///< inputs for the next steps
+  RunConditions conditions;  ///< the speed and friction of the last step
   VehicleState vehicle;
   TrackState track;
   NewmarkPredictor<VehicleVector> vehicle_predictor;  ///< used by the newmark integrator only
