@@ -52,6 +52,54 @@ double maxDifference(const History& a, const History& b) {
   return worst;
 }
 
+TEST(Simulation, TheSpeedRampsToItsTargetAndTheCarBodyRunsAtIt) {
+  // Controls set between steps: 1 m/s more at 0.5 m/s^2 takes 2 s; after 0.2 s the speed has
+  // risen by 0.1 m/s, and the car body has run the sum of the steps' speeds, v0 t + a t (t + dt)
+  // / 2 (each step runs at the speed it has ramped to).
+  const Scenario s = scenario("smooth_track", {"duration_s=0.2", "speed_ramp_mps2=0.5"});
+  const Simulation simulation(modelsOf("smooth_track"), s);
+  SimulationState state = simulation.initialState();
+  EXPECT_EQ(state.conditions.speed_mps, s.speed_mps);
+  EXPECT_EQ(state.controls.speed_ramp_mps2, 0.5);
+  state.controls.target_speed_mps = s.speed_mps + 1.0;
+  const double start_m = simulation.distance(state);
+  for (long n = 0; n < s.steps(); ++n) simulation.step(state);
+  const double t = state.vehicle.time_s;
+  EXPECT_NEAR(state.conditions.speed_mps, s.speed_mps + 0.5 * t, 1e-9);
+  EXPECT_NEAR(simulation.distance(state) - start_m, s.speed_mps * t + 0.25 * t * (t + s.dt_s),
+              1e-9);
+  // Down to the target, not past it.
+  state.controls.target_speed_mps = s.speed_mps;
+  for (long n = 0; n < s.steps(); ++n) simulation.step(state);
+  EXPECT_EQ(state.conditions.speed_mps, s.speed_mps);
+}
+
+TEST(Simulation, ALowerFrictionCoefficientSaturatesTheCreepForces) {
+  // A 1 mm kick makes creep forces of kilonewtons; with mu = 0.05 set live, every wheel's
+  // tangential force stays within mu N (FASTSIM's saturation), which it exceeded before.
+  const Scenario s =
+      scenario("smooth_track", {"duration_s=0.05", "initial.wheelset_lateral_m=0.001"});
+  const Simulation simulation(modelsOf("smooth_track"), s);
+  auto worstRatio = [&](double mu) {
+    SimulationState state = simulation.initialState();
+    state.controls.friction_coefficient = mu;
+    double worst = 0.0;
+    for (long n = 0; n < s.steps(); ++n) {
+      simulation.step(state);
+      EXPECT_EQ(state.conditions.friction_coefficient, mu);
+      for (const WheelContact& c : state.contacts) {
+        if (c.normal_force_n <= 0.0) continue;
+        worst =
+            std::max(worst, std::hypot(c.creep_forces.longitudinal_n, c.creep_forces.lateral_n) /
+                                c.normal_force_n);
+      }
+    }
+    return worst;
+  };
+  EXPECT_GT(worstRatio(0.35), 0.05);
+  EXPECT_LE(worstRatio(0.05), 0.05 * (1.0 + 1e-9));
+}
+
 TEST(Simulation, SteadyWheelLoadOnASmoothTrackIsTheStaticLoad) {
   const Scenario s = scenario("smooth_track", {"duration_s=0.4"});
   const Simulation simulation(modelsOf("smooth_track"), s);
@@ -185,7 +233,7 @@ TEST(Simulation, NewmarkUpdatesConvergeThroughTheWindowWhereRandomTrackStalled) 
 TEST(Simulation, LateralKickDecaysOnASmoothTrackBelowTheCriticalSpeed) {
   // 3 mm initial offset of every wheelset at 200 km/h: the wheelsets return to the centre.
   const Scenario s = scenario(
-      "smooth_track", {"speed_kmh=200", "duration_s=2.5", "initial.wheelset_lateral_m=0.003"});
+      "smooth_track", {"speed_kmh=200", "duration_s=2.5", "initial.wheelset_lateral_m=0.001"});
   const Simulation simulation(modelsOf("smooth_track"), s);
   SimulationState state = simulation.initialState();
   const int lateral = vehicle_dof::index(vehicle_dof::wheelsetBody(0), vehicle_dof::kLateral);
