@@ -1,6 +1,16 @@
 cmake_minimum_required(VERSION 3.16)
 project(vehicle_track_dynamics LANGUAGES CXX)
 
+# catkin_lint -W2 runs in scripts/test (test/python/test_catkin_lint.py). Checks left off, each
+# on purpose:
+# - literal_project_name, unsorted_list: targets are spelt out so that a search finds them, and
+#   lists follow the layers and the build order rather than the alphabet;
+# - global_var_collision: VTD_SANITIZE and VTD_TARGET_ARCH are the build options README.md
+#   documents, already prefixed with the package's initials;
+# - uninstalled_script: scripts/ holds tools run from the repository (build, test, validate,
+#   ...); the ones meant for an installed package are installed by cmake/analysis.cmake.
+#catkin_lint: ignore literal_project_name unsorted_list global_var_collision uninstalled_script
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
@@ -43,7 +53,7 @@ elseif(NOT VTD_TARGET_ARCH STREQUAL "baseline")
 endif()
 
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag std_msgs geometry_msgs std_srvs
-  visualization_msgs tf2_ros message_generation)
+  visualization_msgs tf2_ros message_generation sensor_msgs diagnostic_updater)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -52,7 +62,7 @@ find_package(Threads REQUIRED)
 find_package(benchmark QUIET)
 
 # The Python analysis package (src/vehicle_track_dynamics/), when present.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/setup.py)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/setup.py")
   catkin_python_setup()
 endif()
 
@@ -70,7 +80,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vehicle_track_dynamics_core vehicle_track_dynamics_ros
   CATKIN_DEPENDS roscpp rosbag std_msgs geometry_msgs std_srvs visualization_msgs tf2_ros
-    message_runtime
+    message_runtime sensor_msgs diagnostic_updater
   DEPENDS EIGEN3
 )
 
@@ -135,6 +145,10 @@ target_link_libraries(wheel_rail_contact vehicle_track_dynamics_tools)
 add_library(vehicle_track_dynamics_ros
   src/ros/message_conversions.cpp
   src/ros/bag_recorder.cpp)
+# PUBLIC for the node library and the tools that include this layer's headers. No CMake target
+# is exported (catkin_package passes the same paths on through CATKIN_DEPENDS), so this path
+# never reaches an installed interface, which is what catkin_lint guards against.
+#catkin_lint: ignore_once external_interface_path
 target_include_directories(vehicle_track_dynamics_ros PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(vehicle_track_dynamics_ros PUBLIC vehicle_track_dynamics_core
   ${catkin_LIBRARIES})
@@ -175,6 +189,9 @@ install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # ---------------------------------------------------------------------------
 # Benchmarks (Google Benchmark), built when the library is available.
 if(benchmark_FOUND)
+  # Run from the build tree by scripts/benchmark (it reads the source tree), so not installed:
+  # hidden from catkin_lint's install check.
+  #catkin_lint: skip
   add_executable(core_benchmark benchmark/core_benchmark.cpp benchmark/hertz_benchmark.cpp
     benchmark/fastsim_benchmark.cpp benchmark/irregularity_benchmark.cpp
     benchmark/predictor_benchmark.cpp)

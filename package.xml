@@ -19,6 +19,8 @@
   <depend>std_srvs</depend>
   <depend>visualization_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>sensor_msgs</depend>
+  <depend>diagnostic_updater</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <build_depend>eigen</build_depend>
@@ -26,6 +28,8 @@
   <depend>yaml-cpp</depend>
   <build_depend>nlohmann-json-dev</build_depend>
   <build_depend>libcli11-dev</build_depend>
+  <!-- Optional: the benchmarks (not tests) are built when it is found. -->
+  <build_depend>benchmark</build_depend>
 
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
@@ -37,5 +41,4 @@
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
-  <test_depend>benchmark</test_depend>
 </package>

@@ -2,13 +2,15 @@
 # CMakeLists.txt after catkin_package() and the vehicle_track_dynamics_ros library.
 
 add_library(vehicle_track_dynamics_node
+  src/ros/node_diagnostics.cpp
   src/ros/recording_queue.cpp
   src/ros/simulator_node.cpp
+  src/ros/standard_conversions.cpp
+  src/ros/standard_topics.cpp
   src/ros/visualizer.cpp)
 target_link_libraries(vehicle_track_dynamics_node PUBLIC vehicle_track_dynamics_ros)
 target_compile_definitions(vehicle_track_dynamics_node PRIVATE
   VTD_DEFAULT_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/config/scenarios/paper_periodic_alignment.yaml")
-find_package(Threads REQUIRED)
 target_link_libraries(vehicle_track_dynamics_node PUBLIC Threads::Threads)
 
 add_executable(simulator src/ros/simulator_main.cpp)
@@ -33,6 +35,15 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch/playback.launch bag:=/tmp/recorded.bag DEPENDENCIES visualizer)
   add_rostest(test/ros/live.test DEPENDENCIES simulator visualizer)
   add_rostest(test/ros/realtime.test DEPENDENCIES simulator)
+  add_rostest(test/ros/diagnostics.test DEPENDENCIES simulator)
+  add_rostest(test/ros/diagnostics_slow.test
+    ARGS simulator:=${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/simulator
+    DEPENDENCIES simulator)
+  # The standard messages' conversions and the diagnostics levels, without a master.
+  catkin_add_gtest(test_standard_messages test/ros/test_standard_messages.cpp)
+  target_link_libraries(test_standard_messages vehicle_track_dynamics_node GTest::gtest_main)
+  target_compile_definitions(test_standard_messages PRIVATE
+    VTD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   add_rostest(test/ros/process.test
     ARGS simulator:=${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/simulator
     DEPENDENCIES simulator)

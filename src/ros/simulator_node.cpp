@@ -131,7 +131,9 @@ const std::vector<std::string>& simulatorParameterNames() {
                                                  "contacts_rate_hz",
                                                  "vehicle_rate_hz",
                                                  "solver_rate_hz",
-                                                 "clock_rate_hz"};
+                                                 "clock_rate_hz",
+                                                 "wrench_rate_hz",
+                                                 "imu_rate_hz"};
   return names;
 }
 
@@ -153,6 +155,11 @@ SimulatorOptions readSimulatorOptions(const ros::NodeHandle& private_node,
   read.number("vehicle_rate_hz", options.vehicle_rate_hz, 0.0, false);
   read.number("solver_rate_hz", options.solver_rate_hz, 0.0, false);
   read.number("clock_rate_hz", options.clock_rate_hz, 0.0, false);
+  // The standard topics follow the package topics they mirror unless set.
+  options.wrench_rate_hz = options.contacts_rate_hz;
+  options.imu_rate_hz = options.vehicle_rate_hz;
+  read.number("wrench_rate_hz", options.wrench_rate_hz, 0.0, false);
+  read.number("imu_rate_hz", options.imu_rate_hz, 0.0, false);
   if (options.record && options.bag.empty()) {
     read.problem("bag", "''", "a bag path is required when ~record is true");
   }
@@ -219,6 +226,8 @@ SimulatorNode::SimulatorNode(ros::NodeHandle node, const SimulatorOptions& optio
   solver_every_ = every(options_.solver_rate_hz, "solver_rate_hz");
   clock_every_ = every(options_.clock_rate_hz, "clock_rate_hz");
   bag_every_ = every(options_.bag_rate_hz, "bag_rate_hz");
+  wrench_every_ = every(options_.wrench_rate_hz, "wrench_rate_hz");
+  imu_every_ = every(options_.imu_rate_hz, "imu_rate_hz");
   errors.throwIfAny();
   // Pace and measure once per millisecond of simulated time: fine enough for 5 % tracking,
   // rare enough that reading the clock costs nothing.
@@ -238,6 +247,8 @@ SimulatorNode::SimulatorNode(ros::NodeHandle node, const SimulatorOptions& optio
   ros_conversions::toMessage(*simulation_, state_, contacts_->message());
   ros_conversions::toMessage(*simulation_, state_, vehicle_->message());
   ros_conversions::toMessage(*simulation_, state_, 0.0, 0.0, solver_->message());
+  standard_topics_ = std::make_unique<StandardTopics>(node_, *simulation_, state_, kTopicQueueSize);
+  diagnostics_ = std::make_unique<NodeDiagnostics>(node_, scenario_.source);
 
   if (options_.record) {
     BagRecorder::Options bag;
@@ -316,10 +327,16 @@ int SimulatorNode::run() {
   } catch (...) {
     ROS_ERROR("stopped at t = %.6f s (step %ld); closing the outputs", state_.vehicle.time_s,
               state_.vehicle.step);
+    reportFailure();
     closeOutputs();
     throw;
   }
-  closeOutputs();
+  try {
+    closeOutputs();
+  } catch (...) {
+    reportFailure();
+    throw;
+  }
   ROS_INFO("%s: simulated_time_s=%.6f steps=%ld",
            exit_code == kExitOk ? "scenario finished" : "interrupted", state_.vehicle.time_s,
            state_.vehicle.step);
@@ -338,6 +355,7 @@ void SimulatorNode::restart(const char* why) {
   pace_base_time_s_ = measure_time_s_ = state_.vehicle.time_s;
   measure_step_ = state_.vehicle.step;
   simulated_time_s_ = state_.vehicle.time_s;
+  resynced_lag_s_ = 0.0;
   ROS_INFO("%s: simulation time back to 0", why);
 }
 
@@ -364,6 +382,8 @@ void SimulatorNode::publishDue(long step) {
               steps_per_second_.load(std::memory_order_relaxed), solver_->message());
     solver_->unlockAndPublish();
   }
+  if (step % wrench_every_ == 0) standard_topics_->publishWrenches(state_);
+  if (step % imu_every_ == 0) standard_topics_->publishImus(state_);
 }
 
 void SimulatorNode::record() {
@@ -375,12 +395,16 @@ void SimulatorNode::record() {
   toMessage(*simulation_, state_, achieved_factor_.load(std::memory_order_relaxed),
             steps_per_second_.load(std::memory_order_relaxed), sample.solver);
   recording_->commit();
+  bag_queued_.store(static_cast<long>(recording_->queued()), std::memory_order_relaxed);
+  bag_waits_.store(recording_->waits(), std::memory_order_relaxed);
 }
 
 void SimulatorNode::pace() {
   const Clock::time_point now = Clock::now();
   const double time_s = state_.vehicle.time_s;
   simulated_time_s_.store(time_s, std::memory_order_relaxed);
+  evaluations_.store(state_.evaluations, std::memory_order_relaxed);
+  residual_.store(state_.residual.value, std::memory_order_relaxed);
   const double measured_s = seconds(now - measure_wall_);
   if (measured_s >= kMeasureIntervalS) {
     achieved_factor_.store((time_s - measure_time_s_) / measured_s, std::memory_order_relaxed);
@@ -395,12 +419,19 @@ void SimulatorNode::pace() {
   const Clock::time_point due =
       pace_base_wall_ + std::chrono::duration_cast<Clock::duration>(
                             std::chrono::duration<double>((time_s - pace_base_time_s_) / factor));
+  double lag_s = 0.0;
   if (now < due) {
     std::this_thread::sleep_until(due);
-  } else if (now - due > kMaxLag) {
-    pace_base_wall_ = now;
-    pace_base_time_s_ = time_s;
+  } else {
+    lag_s = seconds(now - due);
+    if (now - due > kMaxLag) {
+      pace_base_wall_ = now;
+      pace_base_time_s_ = time_s;
+      resynced_lag_s_ += lag_s;
+      lag_s = 0.0;
+    }
   }
+  lag_s_.store(resynced_lag_s_ + lag_s, std::memory_order_relaxed);
 }
 
 void SimulatorNode::waitWhilePaused() {
@@ -416,6 +447,7 @@ void SimulatorNode::waitWhilePaused() {
     pace_base_wall_ = measure_wall_ = Clock::now();
     pace_base_time_s_ = measure_time_s_ = state_.vehicle.time_s;
     measure_step_ = state_.vehicle.step;
+    resynced_lag_s_ = 0.0;
   }
 }
 
@@ -425,6 +457,7 @@ void SimulatorNode::closeOutputs() {
   if (contacts_) contacts_->stop();
   if (vehicle_) vehicle_->stop();
   if (solver_) solver_->stop();
+  if (standard_topics_) standard_topics_->stop();
   closeRecording();
 }
 
@@ -473,6 +506,7 @@ bool SimulatorNode::resetService(std_srvs::Trigger::Request&,
 }
 
 void SimulatorNode::monitor(const ros::WallTimerEvent&) {
+  diagnostics_->publish(status());
   if (paused_.load()) return;
   const Clock::time_point now = Clock::now();
   const double achieved = achieved_factor_.load(std::memory_order_relaxed);
@@ -489,6 +523,43 @@ void SimulatorNode::monitor(const ros::WallTimerEvent&) {
              scenario_.duration_s, achieved);
     last_progress_ = now;
   }
+}
+
+NodeStatus SimulatorNode::status() const {
+  NodeStatus s;
+  s.requested_factor = options_.real_time_factor;
+  s.achieved_factor = achieved_factor_.load(std::memory_order_relaxed);
+  s.lag_s = lag_s_.load(std::memory_order_relaxed);
+  s.simulated_time_s = simulated_time_s_.load(std::memory_order_relaxed);
+  s.duration_s = scenario_.duration_s;
+  s.steps_per_second = steps_per_second_.load(std::memory_order_relaxed);
+  s.evaluations = evaluations_.load(std::memory_order_relaxed);
+  s.residual = residual_.load(std::memory_order_relaxed);
+  s.tolerance = scenario_.solver.coupling.tolerance;
+  s.paused = paused_.load();
+  s.recording = options_.record;
+  s.bag_queued = bag_queued_.load(std::memory_order_relaxed);
+  s.bag_capacity = options_.record ? std::max(options_.bag_queue_size, 2) : 0;
+  s.bag_waits = bag_waits_.load(std::memory_order_relaxed);
+  s.live_skipped = clock_->skipped() + wheelsets_->skipped() + contacts_->skipped() +
+                   vehicle_->skipped() + solver_->skipped() + standard_topics_->skipped();
+  return s;
+}
+
+void SimulatorNode::reportFailure() {
+  NodeStatus s = status();
+  try {
+    throw;
+  } catch (const DivergenceError& e) {
+    s.failure = std::string("diverged: ") + e.what();
+  } catch (const ConvergenceError& e) {
+    s.failure = std::string("the coupling iteration did not converge: ") + e.what();
+  } catch (const std::exception& e) {
+    s.failure = std::string("failed: ") + e.what();
+  } catch (...) {
+    s.failure = "failed: unknown error";
+  }
+  diagnostics_->publish(s);
 }
 
 int runSimulatorNode(const std::atomic<bool>& stop_requested) {

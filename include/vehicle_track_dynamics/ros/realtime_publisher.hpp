@@ -7,6 +7,7 @@
 
 #include <ros/ros.h>
 
+#include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <string>
@@ -28,13 +29,15 @@ class RealtimePublisher {
   /// Real-time side: true when the message may be filled (the caller then owns it until
   /// unlockAndPublish()); false when the publisher thread is busy with the previous one.
   bool trylock() {
-    if (!mutex_.try_lock()) return false;
-    if (pending_) {
+    if (mutex_.try_lock()) {
+      if (!pending_) return true;
       mutex_.unlock();
-      return false;
     }
-    return true;
+    skipped_.fetch_add(1, std::memory_order_relaxed);
+    return false;
   }
+  /// Samples skipped so far because the publisher thread was busy.
+  long skipped() const { return skipped_.load(std::memory_order_relaxed); }
   /// The preallocated message; fill it only between a successful trylock() and
   /// unlockAndPublish(), or before the loop starts (to size its arrays once).
   Message& message() { return message_; }
@@ -75,6 +78,7 @@ class RealtimePublisher {
   std::condition_variable wake_;
   bool pending_ = false;
   bool stopping_ = false;
+  std::atomic<long> skipped_{0};
   std::thread thread_;  // last: starts after the members it uses exist
 };
 

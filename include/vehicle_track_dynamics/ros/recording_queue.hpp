@@ -50,6 +50,9 @@ class RecordingQueue {
   long samplesWritten() const { return written_.load(); }
   /// Times the physics loop had to wait for the writer.
   long waits() const { return waits_; }
+  /// Physics side: samples committed and not yet written (head_ only moves on this side).
+  std::size_t queued() const { return head_ - static_cast<std::size_t>(written_.load()); }
+  std::size_t capacity() const { return slots_.size(); }
 
  private:
   void writeLoop();

@@ -2,9 +2,10 @@
 // as-fast-as-possible time, publishes the package's messages and /clock stamped with
 // simulation time, records a bag losslessly, and serves pause, resume and reset.
 //
-// Threads: the physics loop runs in run() (the main thread); each topic has a publisher thread
-// (RealtimePublisher), the bag has a writer thread (RecordingQueue), and one spinner thread
-// serves the services and the wall-clock monitor. The physics loop neither allocates nor
+// Threads: the physics loop runs in run() (the main thread); each package topic has a publisher
+// thread (RealtimePublisher), the standard wrench and IMU topics share one (StandardTopics), the
+// bag has a writer thread (RecordingQueue), and one spinner thread serves the services and the
+// wall-clock monitor, which also publishes /diagnostics (NodeDiagnostics). The physics loop neither allocates nor
 // blocks, except to pace itself and when the bag writer's queue is full.
 #pragma once
 
@@ -23,8 +24,10 @@
 
 #include "vehicle_track_dynamics/core/coupling/simulation.hpp"
 #include "vehicle_track_dynamics/ros/message_conversions.hpp"
+#include "vehicle_track_dynamics/ros/node_diagnostics.hpp"
 #include "vehicle_track_dynamics/ros/realtime_publisher.hpp"
 #include "vehicle_track_dynamics/ros/recording_queue.hpp"
+#include "vehicle_track_dynamics/ros/standard_topics.hpp"
 
 namespace vtd {
 
@@ -45,6 +48,8 @@ struct SimulatorOptions {
   double vehicle_rate_hz = 100.0;
   double solver_rate_hz = 10.0;
   double clock_rate_hz = 1000.0;
+  double wrench_rate_hz = 100.0;  ///< wheels/<id>/wrench; contacts_rate_hz unless set
+  double imu_rate_hz = 100.0;     ///< imu/<site>; vehicle_rate_hz unless set
 };
 
 /// Names of the node's own private parameters (without '~').
@@ -84,6 +89,8 @@ class SimulatorNode {
   bool resumeService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response);
   bool resetService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response);
   void monitor(const ros::WallTimerEvent&);
+  NodeStatus status() const;
+  void reportFailure();
 
   using Clock = std::chrono::steady_clock;
 
@@ -98,6 +105,7 @@ class SimulatorNode {
 
   long wheelsets_every_ = 1, contacts_every_ = 1, vehicle_every_ = 1, solver_every_ = 1;
   long clock_every_ = 1, bag_every_ = 1, pace_every_ = 1, measure_every_ = 1;
+  long wrench_every_ = 1, imu_every_ = 1;
 
   std::unique_ptr<RealtimePublisher<rosgraph_msgs::Clock>> clock_;
   std::unique_ptr<RealtimePublisher<vehicle_track_dynamics::WheelsetStates>> wheelsets_;
@@ -105,6 +113,8 @@ class SimulatorNode {
   std::unique_ptr<RealtimePublisher<vehicle_track_dynamics::VehicleState>> vehicle_;
   std::unique_ptr<RealtimePublisher<vehicle_track_dynamics::SolverStatus>> solver_;
   std::unique_ptr<RecordingQueue> recording_;
+  std::unique_ptr<StandardTopics> standard_topics_;
+  std::unique_ptr<NodeDiagnostics> diagnostics_;
 
   ros::ServiceServer pause_server_, resume_server_, reset_server_;
   ros::WallTimer monitor_timer_;
@@ -127,6 +137,12 @@ class SimulatorNode {
   std::atomic<double> steps_per_second_{0.0};
   std::atomic<double> simulated_time_s_{0.0};
   Clock::time_point last_slow_warning_, last_progress_;
+  // For /diagnostics, written by the physics loop (pace(), record()), read by the monitor.
+  double resynced_lag_s_ = 0.0;  // lag given up when pace() re-based its schedule
+  std::atomic<double> lag_s_{0.0};
+  std::atomic<int> evaluations_{0};
+  std::atomic<double> residual_{0.0};
+  std::atomic<long> bag_queued_{0}, bag_waits_{0};
   bool slow_warned_ = false;
 };
 
