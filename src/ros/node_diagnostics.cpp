@@ -4,6 +4,22 @@
 #include <diagnostic_msgs/DiagnosticStatus.h>
 
 namespace vtd {
+namespace {
+
+/// Subscribers of `topic` registered with the master (connected or not); 0 if it cannot tell.
+int registeredSubscribers(const std::string& topic) {
+  XmlRpc::XmlRpcValue request, response, payload;
+  request[0] = ros::this_node::getName();
+  if (!ros::master::execute("getSystemState", request, response, payload, false)) return 0;
+  if (payload.getType() != XmlRpc::XmlRpcValue::TypeArray || payload.size() < 2) return 0;
+  XmlRpc::XmlRpcValue& subscribed = payload[1];  // [[topic, [node, ...]], ...]
+  for (int i = 0; i < subscribed.size(); ++i) {
+    if (static_cast<std::string>(subscribed[i][0]) == topic) return subscribed[i][1].size();
+  }
+  return 0;
+}
+
+}  // namespace
 
 void diagnose(const NodeStatus& s, diagnostic_updater::DiagnosticStatusWrapper& out) {
   using diagnostic_msgs::DiagnosticStatus;
@@ -54,9 +70,11 @@ void NodeDiagnostics::publish(const NodeStatus& status) {
   const bool first_failure = failure.empty() && !status_.failure.empty();
   if (first_failure) {
     // A subscriber learns of the topic from the master and then connects: a node failing in
-    // its first steps would otherwise publish before anyone listens.
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(kFailureWaitS);
-    while (subscribers_.getNumSubscribers() == 0 && ros::WallTime::now() < deadline) {
+    // its first steps would otherwise publish before its listeners are connected.
+    const int registered = registeredSubscribers("/diagnostics");
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(kConnectWaitS);
+    while (static_cast<int>(subscribers_.getNumSubscribers()) < registered &&
+           ros::WallTime::now() < deadline) {
       ros::WallDuration(0.01).sleep();
     }
   }

@@ -553,7 +553,7 @@ void SimulatorNode::reportFailure() {
   } catch (const DivergenceError& e) {
     s.failure = std::string("diverged: ") + e.what();
   } catch (const ConvergenceError& e) {
-    s.failure = std::string("the coupling iteration did not converge: ") + e.what();
+    s.failure = e.what();  // "coupling iteration did not converge at t = ..."
   } catch (const std::exception& e) {
     s.failure = std::string("failed: ") + e.what();
   } catch (...) {

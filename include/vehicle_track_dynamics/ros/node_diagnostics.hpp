@@ -35,6 +35,7 @@ struct NodeStatus {
 
 /// Below this share of the requested real-time factor the status is WARN.
 constexpr double kKeepUpRatio = 0.95;
+constexpr double kConnectWaitS = 3.0;
 constexpr double kFailureWaitS = 0.5;
 
 /// Fills `out`'s level, message and values from `status`.
@@ -48,8 +49,9 @@ class NodeDiagnostics {
   NodeDiagnostics& operator=(const NodeDiagnostics&) = delete;
 
   /// Publishes `status` now (any thread). Once a status with a failure has been published,
-  /// later ones keep its ERROR. The first failure waits up to kFailureWaitS for a subscriber
-  /// and then as long again for roscpp to send it, since the node exits next.
+  /// later ones keep its ERROR. The first failure waits up to kConnectWaitS for the
+  /// subscribers the master knows of to connect, then kFailureWaitS for roscpp to send it,
+  /// since the node exits next.
   void publish(const NodeStatus& status);
 
  private:
