@@ -36,7 +36,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/live.test DEPENDENCIES simulator visualizer)
   add_rostest(test/ros/realtime.test DEPENDENCIES simulator)
   add_rostest(test/ros/diagnostics.test DEPENDENCIES simulator)
-  add_rostest(test/ros/diagnostics_slow.test
+  add_rostest(test/ros/diagnostics_faults.test
     ARGS simulator:=${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/simulator
     DEPENDENCIES simulator)
   # The standard messages' conversions and the diagnostics levels, without a master.

@@ -4,7 +4,7 @@
 --expect ok: in a relaxed run (real-time factor 0.2) the node's status (a name containing
 "simulator") is OK, the wrench and IMU topics exist with their types and frames, the car-body
 IMU reads g up on smooth track and the wrenches carry the static wheel load.
---expect slow: the node at an impossible real-time factor (/slow) reports WARN, and the node
+--expect faults: the node at an impossible real-time factor (/slow) reports WARN, and the node
 whose coupling iteration cannot converge (/failing) reports ERROR before it exits."""
 import argparse
 import os
@@ -157,7 +157,7 @@ class FailingRunsTest(unittest.TestCase):
 
 if __name__ == "__main__":
     parser = argparse.ArgumentParser()
-    parser.add_argument("--expect", choices=["ok", "slow"], default="ok")
+    parser.add_argument("--expect", choices=["ok", "faults"], default="ok")
     args, _ = parser.parse_known_args(rospy.myargv()[1:])
     if args.expect == "ok":
         rostest.rosrun("vehicle_track_dynamics", "diagnostics_relaxed", RelaxedRunTest)

@@ -5,8 +5,8 @@
 // Threads: the physics loop runs in run() (the main thread); each package topic has a publisher
 // thread (RealtimePublisher), the standard wrench and IMU topics share one (StandardTopics), the
 // bag has a writer thread (RecordingQueue), and one spinner thread serves the services and the
-// wall-clock monitor, which also publishes /diagnostics (NodeDiagnostics). The physics loop neither allocates nor
-// blocks, except to pace itself and when the bag writer's queue is full.
+// wall-clock monitor, which also publishes /diagnostics (NodeDiagnostics). The physics loop neither
+// allocates nor blocks, except to pace itself and when the bag writer's queue is full.
 #pragma once
 
 #include <ros/ros.h>
