@@ -167,6 +167,35 @@ class LiveNodeTest(unittest.TestCase):
         self.assertLess(dt, 3.06e-5)
         self.assertAlmostEqual(1e-3 / dt, round(1e-3 / dt), delta=1e-6)
 
+    def test_8_live_parameters(self):
+        # dynparam's way in: the friction coefficient reaches the contacts at the next steps;
+        # a speed the run cannot take is refused (the server keeps the old value); a new speed
+        # is ramped to and reported by the wheelsets.
+        from dynamic_reconfigure.client import Client
+        client = Client(NS + "/simulator", timeout=30)
+        self.assertTrue(self.contacts.wait(1))
+        track_mu = self.contacts.latest().friction_coefficient
+        self.assertAlmostEqual(client.get_configuration(timeout=10)["mu"], track_mu)
+        client.update_configuration({"mu": 0.2})
+        self.assertTrue(self.until(lambda: self.contacts.latest().friction_coefficient == 0.2),
+                        "mu 0.2 did not reach the contacts")
+
+        speed = self.wheelsets.latest().speed_mps
+        kept = client.update_configuration({"speed_mps": 1.0})
+        self.assertAlmostEqual(kept["speed_mps"], speed, msg="1 m/s is beyond Zhai's step limit")
+        client.update_configuration({"speed_ramp_mps2": 5.0, "speed_mps": speed + 1.0})
+        self.assertTrue(self.until(lambda: abs(self.wheelsets.latest().speed_mps - speed - 1.0)
+                                   < 1e-9, timeout=30.0),
+                        "speed stayed at %.6f m/s" % self.wheelsets.latest().speed_mps)
+
+    def until(self, condition, timeout=20.0):
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            if condition():
+                return True
+            time.sleep(0.05)
+        return False
+
 
 if __name__ == "__main__":
     if "--tracking-only" in sys.argv:
