@@ -2,9 +2,18 @@
 
 #include <rosbag/exceptions.h>
 
+#include <cerrno>
+#include <cstring>
+
 #include "vehicle_track_dynamics/core/common/errors.hpp"
 
 namespace vtd {
+namespace {
+
+const char* const kReindexHint =
+    "; the samples written before are in the unindexed bag: `rosbag reindex` recovers them";
+
+}  // namespace
 
 BagRecorder::BagRecorder(const Options& options)
     : options_(options),
@@ -13,9 +22,10 @@ BagRecorder::BagRecorder(const Options& options)
       vehicle_topic_(options.topic_namespace + "/" + topics::kVehicle),
       solver_topic_(options.topic_namespace + "/" + topics::kSolver) {
   try {
-    bag_.open(options_.path, rosbag::bagmode::Write);
-    bag_.setCompression(options_.lz4 ? rosbag::compression::LZ4
-                                     : rosbag::compression::Uncompressed);
+    bag_ = std::make_unique<rosbag::Bag>();
+    bag_->open(options_.path, rosbag::bagmode::Write);
+    bag_->setCompression(options_.lz4 ? rosbag::compression::LZ4
+                                      : rosbag::compression::Uncompressed);
   } catch (const rosbag::BagException& e) {
     throw Error("cannot open bag '" + options_.path + "' for writing: " + e.what());
   }
@@ -47,12 +57,15 @@ void BagRecorder::write(const vehicle_track_dynamics::WheelsetStates& wheelsets,
   if (!open_) throw Error("bag '" + options_.path + "' is closed");
   try {
     // rosbag cannot store time zero; the first sample is at t = 1 / rate > 0.
-    bag_.write(wheelsets_topic_, wheelsets.header.stamp, wheelsets);
-    bag_.write(contacts_topic_, contacts.header.stamp, contacts);
-    bag_.write(vehicle_topic_, vehicle.header.stamp, vehicle);
-    bag_.write(solver_topic_, solver.header.stamp, solver);
+    bag_->write(wheelsets_topic_, wheelsets.header.stamp, wheelsets);
+    bag_->write(contacts_topic_, contacts.header.stamp, contacts);
+    bag_->write(vehicle_topic_, vehicle.header.stamp, vehicle);
+    bag_->write(solver_topic_, solver.header.stamp, solver);
   } catch (const rosbag::BagException& e) {
-    throw Error("cannot write bag '" + options_.path + "': " + e.what());
+    const int error = errno;
+    abandon();
+    throw OutputError("cannot write bag '" + options_.path + "': " + e.what() + " (" +
+                      std::strerror(error) + ")" + kReindexHint);
   }
   ++samples_;
 }
@@ -60,7 +73,21 @@ void BagRecorder::write(const vehicle_track_dynamics::WheelsetStates& wheelsets,
 void BagRecorder::close() {
   if (!open_) return;
   open_ = false;
-  bag_.close();
+  try {
+    bag_->close();
+  } catch (const rosbag::BagException& e) {
+    const int error = errno;
+    abandon();
+    throw OutputError("cannot close bag '" + options_.path + "': " + e.what() + " (" +
+                      std::strerror(error) + ")" + kReindexHint);
+  }
+}
+
+void BagRecorder::abandon() {
+  open_ = false;
+  // Its destructor would retry the failed write and throw: the Bag and its file descriptor
+  // are let go, once, as the run ends.
+  static_cast<void>(bag_.release());
 }
 
 std::unique_ptr<OutputSink> openBagSink(const std::string& path, bool lz4) {

@@ -1,6 +1,6 @@
 // rosrun vehicle_track_dynamics simulator _scenario:=FILE [_real_time_factor:=K] ...
 // (parameters: docs/ROS.md). Exit codes: 0 scenario ended, 2 bad input, 3 diverged or not
-// converged, 130 stopped by SIGINT/SIGTERM; the outputs are closed on every path.
+// converged, 4 an output could not be written, 130 stopped by SIGINT/SIGTERM.
 #include <csignal>
 
 #include "vehicle_track_dynamics/ros/simulator_node.hpp"

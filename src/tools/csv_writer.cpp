@@ -161,14 +161,27 @@ void SimulationCsvWriter::write(const Simulation& simulation, const SimulationSt
     std::fprintf(file_, column.format, column.value(simulation, state));
   }
   std::fputc('\n', file_);
+  // A buffer flush that failed (a full disk) stops the run at this sample, not at the end.
+  if (std::ferror(file_) != 0) {
+    const int error = errno;
+    std::fclose(file_);
+    file_ = nullptr;
+    throw OutputError("cannot write CSV '" + path_ + "': " + std::strerror(error) +
+                      "; the rows before the failure are in it");
+  }
 }
 
 void SimulationCsvWriter::close() {
   if (file_ == nullptr) return;
   const bool failed = std::ferror(file_) != 0;
+  const int write_error = errno;
   const bool close_failed = std::fclose(file_) != 0;
+  const int error = failed ? write_error : errno;
   file_ = nullptr;
-  if (failed || close_failed) throw Error("cannot write CSV '" + path_ + "'");
+  if (failed || close_failed) {
+    throw OutputError("cannot write CSV '" + path_ + "': " + std::strerror(error) +
+                      "; the rows before the failure are in it");
+  }
 }
 
 }  // namespace vtd

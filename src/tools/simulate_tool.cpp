@@ -68,7 +68,9 @@ void declareCommandLine(CLI::App& app, Options& options) {
       ->type_name("FILE")
       ->check(kNonEmpty);
   addFlag(app, "--quiet", options.quiet, "no progress line on stderr");
-  app.footer("exit codes: 0 ok, 2 bad input, 3 diverged or not converged, 130 interrupted");
+  app.footer(
+      "exit codes: 0 ok, 2 bad input, 3 diverged or not converged, 4 an output could not be "
+      "written, 130 interrupted");
 }
 
 /// A number for the summary: null where it is not finite (JSON has no NaN or Inf).
@@ -246,7 +248,7 @@ int runSimulateTool(int argc, char** argv, std::ostream& out, std::ostream& err,
       output->close();
     } catch (const Error& e) {
       err << "simulate: " << e.what() << "\n";
-      if (exit_code == kExitOk) exit_code = kExitFailed;
+      if (exit_code == kExitOk) exit_code = kExitOutputFailed;
     }
   }
   if (!outcome.error.empty()) err << "simulate: " << outcome.error << "\n";
@@ -260,7 +262,7 @@ int runSimulateTool(int argc, char** argv, std::ostream& out, std::ostream& err,
     file << json;
     if (!file) {
       err << "simulate: cannot write summary '" << options.summary << "'\n";
-      if (exit_code == kExitOk) exit_code = kExitFailed;
+      if (exit_code == kExitOk) exit_code = kExitOutputFailed;
     }
   }
   return exit_code;

@@ -20,6 +20,7 @@ TEST(ExitCode, TheCodesAreTheDocumentedOnes) {
   EXPECT_EQ(kExitOk, 0);
   EXPECT_EQ(kExitBadInput, 2);
   EXPECT_EQ(kExitFailed, 3);
+  EXPECT_EQ(kExitOutputFailed, 4);
   EXPECT_EQ(kExitInterrupted, 130);
 }
 
@@ -36,6 +37,11 @@ TEST(ExitCode, ARunFailureIsThreeWheneverItComes) {
   expectCodes(
       ConvergenceError(0.5, 50000, 100, residual, 1e-5, ConvergenceCriterion::kMixed, "Q_2L_N"),
       kExitFailed, kExitFailed);
+}
+
+TEST(ExitCode, AnOutputThatFailsWhileRunningIsFour) {
+  expectCodes(OutputError("cannot write bag 'run.bag': No space left on device"), kExitBadInput,
+              kExitOutputFailed);
 }
 
 TEST(ExitCode, OtherErrorsDependOnThePhase) {

@@ -7,6 +7,12 @@
 #include <rosbag/view.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -97,6 +103,53 @@ TEST(SimulateTool, BadArgumentsAndBadScenariosExitTwo) {
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("--bag: this build of simulate writes no bags"), std::string::npos)
       << run.err;
+}
+
+/// Runs `body` with files limited to `bytes` (RLIMIT_FSIZE, with SIGXFSZ ignored): a write
+/// beyond fails with EFBIG, as one on a full disk fails with ENOSPC, and needs no privileges.
+template <typename Body>
+void withFileSizeLimit(rlim_t bytes, Body body) {
+  rlimit old{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+  rlimit small = old;
+  small.rlim_cur = bytes;
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  body();
+  setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, previous);
+}
+
+TEST(SimulateTool, AFullDiskEndsTheRunWithFourAndARecoverableBag) {
+  const std::string dir = ::testing::TempDir();
+  const std::string csv = dir + "vtd_full.csv", bag = dir + "vtd_full.bag",
+                    summary = dir + "vtd_full.json";
+  // rosbag reindex leaves a bag alone whose backup (.orig.bag) exists already.
+  const std::string backup = dir + "vtd_full.orig.bag";
+  std::remove(bag.c_str());
+  std::remove(backup.c_str());
+  ToolRun run{};
+  withFileSizeLimit(2 << 20, [&] {
+    run = simulate({"--scenario", kScenario, "--set", "duration_s=0.3", "--set",
+                    "output.rate_hz=10000", "--csv", csv, "--bag", bag, "--summary", summary,
+                    "--quiet"});
+  });
+  EXPECT_EQ(run.exit_code, 4) << run.err;
+  EXPECT_NE(run.err.find("cannot write bag '" + bag + "'"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("File too large"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("`rosbag reindex` recovers them"), std::string::npos) << run.err;
+  const nlohmann::json json = nlohmann::json::parse(readFile(summary));
+  EXPECT_EQ(json.at("status"), "output_error");
+  // The run stopped at the failure: the CSV holds the samples before it, whole rows.
+  const std::string rows = readFile(csv);
+  EXPECT_EQ(rows.back(), '\n');
+  EXPECT_LT(std::count(rows.begin(), rows.end(), '\n'), 3000);
+  // The bag is recovered by rosbag reindex, with every topic.
+  const std::string reindex = "PATH=/usr/bin:/bin rosbag reindex -q '" + bag + "' > /dev/null";
+  ASSERT_EQ(std::system(reindex.c_str()), 0);
+  const auto counts = messagesPerTopic(bag);
+  EXPECT_EQ(counts.size(), 4u);
+  for (const auto& [topic, count] : counts) EXPECT_GT(count, 100) << topic;
 }
 
 TEST(SimulateTool, ShortScenarioWritesCsvSummaryAndBag) {

@@ -21,10 +21,11 @@ class ExitCodeTest(unittest.TestCase):
     def test_python_codes_equal_the_core_ones(self):
         codes = cpp_exit_codes()
         self.assertEqual(set(codes), {'kExitOk', 'kExitBadInput', 'kExitFailed',
-                                      'kExitInterrupted'})
+                                      'kExitOutputFailed', 'kExitInterrupted'})
         self.assertEqual(errors.EXIT_OK, codes['kExitOk'])
         self.assertEqual(errors.EXIT_BAD_INPUT, codes['kExitBadInput'])
         self.assertEqual(errors.EXIT_FAILED, codes['kExitFailed'])
+        self.assertEqual(errors.EXIT_OUTPUT_FAILED, codes['kExitOutputFailed'])
         self.assertEqual(errors.EXIT_INTERRUPTED, codes['kExitInterrupted'])
 
     def test_run_main_maps_each_class(self):

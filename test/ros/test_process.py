@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""The simulator as a process: bad input exits non-zero naming the key, and SIGINT during
-recording leaves a bag that `rosbag info` reads, holding every sample due."""
+"""The simulator as a process: bad input exits non-zero naming the key, SIGINT during
+recording leaves a bag that `rosbag info` reads, holding every sample due, and a full disk
+exits 4 with a bag that `rosbag reindex` recovers."""
 import os
 import re
+import resource
 import signal
 import subprocess
 import sys
@@ -93,6 +95,35 @@ class NodeProcessTest(unittest.TestCase):
                                  "%s: %d messages for %.6f s at %g Hz" %
                                  (topic, count, simulated_s, BAG_RATE_HZ))
         sys.stderr.write("SIGINT after %.4f s simulated: %s\n" % (simulated_s, topics))
+
+    def test_full_disk_exits_four_and_leaves_a_reindexable_bag(self):
+        # RLIMIT_FSIZE stands in for a full disk without privileges: a write beyond 2 MB fails
+        # with EFBIG (SIGXFSZ ignored, as a full disk raises no signal).
+        bag = os.path.join(self.tmp, "full.bag")
+        log = os.path.join(self.tmp, "full.log")
+
+        def limited():
+            signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+            hard = resource.getrlimit(resource.RLIMIT_FSIZE)[1]
+            resource.setrlimit(resource.RLIMIT_FSIZE, (2 << 20, hard))
+
+        with open(log, "w") as out:
+            rc = subprocess.call(
+                [self.simulator, "__name:=full", "__ns:=/full", "_scenario:=" + self.scenario,
+                 "_duration_s:=20", "_real_time_factor:=0", "_record:=true", "_bag:=" + bag],
+                stdout=out, stderr=subprocess.STDOUT, preexec_fn=limited, timeout=120)
+        with open(log) as f:
+            text = f.read()
+        self.assertEqual(rc, 4, text)
+        self.assertIn("cannot write bag '%s'" % bag, text)
+        self.assertIn("File too large", text)
+        self.assertIn("rosbag reindex", text)
+        subprocess.run(["rosbag", "reindex", "-q", bag], check=True)
+        info = subprocess.run(["rosbag", "info", "--yaml", bag], capture_output=True, text=True)
+        self.assertEqual(info.returncode, 0, info.stderr)
+        topics = {t["topic"]: t["messages"] for t in yaml.safe_load(info.stdout)["topics"]}
+        for name in ("wheelsets", "contacts", "vehicle", "solver"):
+            self.assertGreater(topics.get("/full/" + name, 0), 100, topics)
 
 
 if __name__ == "__main__":

@@ -44,14 +44,20 @@ class BagRecorder final : public OutputSink {
              const vehicle_track_dynamics::VehicleState& vehicle,
              const vehicle_track_dynamics::SolverStatus& solver);
 
-  /// Closes and indexes the bag; idempotent.
+  /// Closes and indexes the bag; idempotent. Throws OutputError when the bag cannot be
+  /// completed: its samples are then recovered by `rosbag reindex`, as the message says.
   void close() override;
   long samples() const { return samples_; }
   const std::string& path() const { return options_.path; }
 
  private:
+  /// Gives the bag up after a failed write or close (see bag_).
+  void abandon();
+
   Options options_;
-  rosbag::Bag bag_;
+  // Held by pointer: a Bag whose close failed (a full disk) throws again from its destructor,
+  // which would abort the process, so such a Bag is let go instead (close()).
+  std::unique_ptr<rosbag::Bag> bag_;
   bool open_ = false;
   long samples_ = 0;
   std::string wheelsets_topic_, contacts_topic_, vehicle_topic_, solver_topic_;

@@ -7,6 +7,8 @@ namespace vtd {
 ExitCode exitCodeOf(const std::exception& error, RunPhase phase) {
   if (dynamic_cast<const ConfigError*>(&error) != nullptr) return kExitBadInput;
   if (dynamic_cast<const RunFailure*>(&error) != nullptr) return kExitFailed;
+  if (phase == RunPhase::kRunning && dynamic_cast<const OutputError*>(&error) != nullptr)
+    return kExitOutputFailed;
   return phase == RunPhase::kSetUp ? kExitBadInput : kExitFailed;
 }
 

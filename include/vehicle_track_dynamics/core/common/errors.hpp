@@ -31,6 +31,13 @@ class ModelError : public Error {
   using Error::Error;
 };
 
+/// An output (CSV, bag, summary) that cannot be written while running: names the file and the
+/// OS error, and says how to recover what was written (exit 4, exit_code.hpp).
+class OutputError : public Error {
+ public:
+  using Error::Error;
+};
+
 /// A run that cannot go on with a trustworthy answer (it diverged, or the coupling iteration did
 /// not converge): exit 3 whenever it happens (exit_code.hpp).
 class RunFailure : public Error {

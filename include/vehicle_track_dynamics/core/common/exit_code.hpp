@@ -9,8 +9,10 @@ namespace vtd {
 
 enum ExitCode : int {
   kExitOk = 0,
-  kExitBadInput = 2,  ///< the input is invalid, or no model or output can be built from it
-  kExitFailed = 3,    ///< diverged, not converged, physically unsound, or an output failed
+  kExitBadInput = 2,      ///< the input is invalid, or no model or output can be built from it
+  kExitFailed = 3,        ///< diverged, not converged or physically unsound
+  kExitOutputFailed = 4,  ///< an output could not be written (a full disk); what was written is
+                          ///< readable, or recoverable as the message says
   kExitInterrupted = 130,
 };
 
@@ -18,8 +20,8 @@ enum ExitCode : int {
 enum class RunPhase { kSetUp, kRunning };
 
 /// ConfigError: bad input. A RunFailure (DivergenceError, ConvergenceError): failed, whenever
-/// it comes. Any other exception (a ModelError, an output that cannot be opened or written):
-/// bad input while setting up, failed while running.
+/// it comes. An OutputError: output failed while running. Any other exception (a ModelError, an
+/// output that cannot be opened): bad input while setting up, failed while running.
 ExitCode exitCodeOf(const std::exception& error, RunPhase phase);
 
 }  // namespace vtd
