@@ -2,12 +2,14 @@
 # CMakeLists.txt after catkin_package() and the vehicle_track_dynamics_ros library.
 
 add_library(vehicle_track_dynamics_node
+  src/ros/cross_section.cpp
   src/ros/recording_queue.cpp
   src/ros/simulator_node.cpp
   src/ros/visualizer.cpp)
 target_link_libraries(vehicle_track_dynamics_node PUBLIC vehicle_track_dynamics_ros)
 target_compile_definitions(vehicle_track_dynamics_node PRIVATE
-  VTD_DEFAULT_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/config/scenarios/paper_periodic_alignment.yaml")
+  VTD_DEFAULT_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/config/scenarios/paper_periodic_alignment.yaml"
+  VTD_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 find_package(Threads REQUIRED)
 target_link_libraries(vehicle_track_dynamics_node PUBLIC Threads::Threads)
 
@@ -23,7 +25,8 @@ install(TARGETS vehicle_track_dynamics_node simulator visualizer
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # rostests: the live node (topics, rates, clock, stamps, loads, services), real-time tracking,
-# and the node as a process (bad input, SIGINT during recording). A few tens of seconds each.
+# the node as a process (bad input, SIGINT during recording) and playback into the visualizer.
+# A few tens of seconds each.
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # Each launch file parses and names packages and nodes that exist (roslaunch-check); the
@@ -36,6 +39,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/process.test
     ARGS simulator:=${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/simulator
     DEPENDENCIES simulator)
+  # Playback of a bag that the offline `simulate` records in the test's set-up.
+  add_rostest(test/ros/playback.test
+    ARGS simulate:=${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/simulate
+    DEPENDENCIES simulate visualizer)
 endif()
 if(CATKIN_ENABLE_TESTING)
   # The workspace is the devel space's parent, where scripts/rviz_snapshot finds devel/setup.bash.

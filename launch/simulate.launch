@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- Runs a scenario with the simulator node, the visualizer (TF and markers) and optionally rviz.
      Starts a ROS master when none runs (roslaunch's own behaviour). Ends, with every node, when
-     the scenario ends (the simulator is required). Parameters: docs/ROS.md.
+     the scenario ends: scripts/end_launch says what finished and stops the launch; a failing
+     simulator (it is required) stops it with roslaunch's banner. Parameters: docs/ROS.md.
        roslaunch vehicle_track_dynamics simulate.launch method:=direct duration_s:=5 rviz:=true
        roslaunch vehicle_track_dynamics simulate.launch record:=true bag:=/tmp/run.bag
          real_time_factor:=0 overrides:="{speed_kmh: 200, irregularity: {wavelength_m: 30}}" -->
@@ -33,15 +34,24 @@
   <arg name="rviz" default="false"/>
   <arg name="motion_scale" default="50"/>
   <arg name="tf_rate_hz" default="50"/>
+  <!-- rviz view: vehicle_track (the overview) or cross_section (one wheelset's wheel and rail
+       profiles); the wheelset drawn in the cross-section (1 = leading). -->
+  <arg name="view" default="vehicle_track"/>
+  <arg name="cross_section_wheelset" default="1"/>
   <!-- ROS time follows the simulator's /clock (as with Gazebo); false keeps wall time. -->
   <arg name="use_sim_time" default="true"/>
   <arg name="ns" default="vehicle_track"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
+  <!-- What end_launch reports as the run's outputs (an $(eval) must be a whole attribute). -->
+  <arg name="outputs" value="bag $(arg bag)" if="$(arg record)"/>
+  <arg name="outputs" value="none recorded (record:=true writes a bag)" unless="$(arg record)"/>
+
   <group ns="$(arg ns)">
     <node name="simulator" pkg="vehicle_track_dynamics" type="simulator" output="screen"
-          required="true">
+          required="true"
+          launch-prefix="$(find vehicle_track_dynamics)/scripts/end_launch --what='the scenario $(arg scenario)' --outputs='$(arg outputs)' --">
       <param name="scenario" value="$(arg scenario)"/>
       <param name="real_time_factor" value="$(arg real_time_factor)"/>
       <param name="loop" value="$(arg loop)"/>
@@ -65,9 +75,10 @@
       <param name="simulator" value="simulator"/>
       <param name="motion_scale" value="$(arg motion_scale)"/>
       <param name="tf_rate_hz" value="$(arg tf_rate_hz)"/>
+      <param name="cross_section/wheelset" value="$(arg cross_section_wheelset)"/>
     </node>
   </group>
 
   <node if="$(arg rviz)" name="rviz" pkg="rviz" type="rviz"
-        args="-d $(find vehicle_track_dynamics)/config/rviz/vehicle_track.rviz"/>
+        args="-d $(find vehicle_track_dynamics)/config/rviz/$(arg view).rviz"/>
 </launch>

@@ -10,6 +10,11 @@
 #include "vehicle_track_dynamics/ros/bag_recorder.hpp"
 #include "vehicle_track_dynamics/ros/simulator_node.hpp"
 
+// The package's config/ (set by cmake/ros_node.cmake): the profiles drawn without a scenario.
+#ifndef VTD_CONFIG_DIR
+#define VTD_CONFIG_DIR "config"
+#endif
+
 namespace vtd {
 
 namespace frames {
@@ -272,6 +277,29 @@ VisualizerOptions readVisualizerOptions(const ros::NodeHandle& node,
   positive("car_body_height_m", options.car_body_height_m);
   positive("rail_margin_m", options.rail_margin_m);
   positive("rail_sample_m", options.rail_sample_m);
+  CrossSectionOptions& section = options.cross_section;
+  positive("cross_section/motion_scale", section.motion_scale);
+  positive("cross_section/zoom", section.zoom);
+  positive("cross_section/half_spacing_m", section.half_spacing_m);
+  positive("cross_section/force_scale_m_per_kn", section.force_scale_m_per_kn);
+  XmlRpc::XmlRpcValue raw;
+  if (private_node.getParam("cross_section/offset_y_m", raw)) {
+    if (raw.getType() == XmlRpc::XmlRpcValue::TypeInt) {
+      section.offset_y_m = static_cast<int>(raw);
+    } else if (raw.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+      section.offset_y_m = static_cast<double>(raw);
+    } else {
+      errors.add("parameter '~cross_section/offset_y_m': expected a number");
+    }
+  }
+  if (private_node.getParam("cross_section/wheelset", raw)) {
+    if (raw.getType() != XmlRpc::XmlRpcValue::TypeInt || static_cast<int>(raw) < 1 ||
+        static_cast<int>(raw) > 4) {
+      errors.add("parameter '~cross_section/wheelset': expected a wheelset number 1..4");
+    } else {
+      section.wheelset = static_cast<int>(raw);
+    }
+  }
   private_node.getParam("scenario", options.scenario);
   std::string simulator;
   if (options.scenario.empty() && private_node.getParam("simulator", simulator) &&
@@ -289,7 +317,13 @@ Visualizer::Visualizer(ros::NodeHandle node, const VisualizerOptions& options) :
   if (!options_.scenario.empty()) {
     const Scenario scenario = loadScenario(options_.scenario, options_.overrides);
     irregularity_ = buildIrregularity(scenario);
+    cross_section_.emplace(crossSectionGeometry(scenario), options_.cross_section);
     ROS_INFO("drawing the irregularity of '%s' into the rails", options_.scenario.c_str());
+  }
+  if (!cross_section_) {
+    cross_section_.emplace(defaultCrossSectionGeometry(VTD_CONFIG_DIR), options_.cross_section);
+    ROS_INFO("cross-section: the default profiles of %s (set ~scenario for the run's own)",
+             VTD_CONFIG_DIR);
   }
   markers_ = node.advertise<visualization_msgs::MarkerArray>("markers", 10);
   wheelsets_sub_ = node.subscribe(topics::kWheelsets, 20, &Visualizer::onWheelsets, this);
@@ -333,10 +367,20 @@ void Visualizer::onVehicle(const msg::VehicleState::ConstPtr& message) {
 
 void Visualizer::onContacts(const msg::WheelRailContacts::ConstPtr& message) {
   if (!last_wheelsets_) return;
-  if (!due(message->header.stamp, last_markers_, options_.marker_rate_hz)) return;
-  buildMarkers(*last_wheelsets_, *message, options_, irregularity_ ? &*irregularity_ : nullptr,
-               marker_array_);
+  const TrackIrregularity* irregularity = irregularity_ ? &*irregularity_ : nullptr;
+  const bool markers_due = due(message->header.stamp, last_markers_, options_.marker_rate_hz);
+  if (due(message->header.stamp, last_contact_tf_, options_.tf_rate_hz) || markers_due) {
+    contactTransforms(*last_wheelsets_, *message, options_.motion_scale, options_.wheel_radius_m,
+                      transforms_);
+    // The cross-section's markers are drawn in its frame: it goes out with them.
+    transforms_.push_back(
+        crossSectionTransform(*last_wheelsets_, message->header.stamp, options_.cross_section));
+    broadcaster_.sendTransform(transforms_);
+  }
+  if (!markers_due) return;
+  buildMarkers(*last_wheelsets_, *message, options_, irregularity, marker_array_);
   markers_.publish(marker_array_);
+  markers_.publish(cross_section_->update(*last_wheelsets_, *message, irregularity));
 }
 
 int runVisualizerNode() {

@@ -18,6 +18,7 @@
 #include "vehicle_track_dynamics/WheelRailContacts.h"
 #include "vehicle_track_dynamics/WheelsetStates.h"
 #include "vehicle_track_dynamics/core/track/track_irregularity.hpp"
+#include "vehicle_track_dynamics/ros/cross_section.hpp"
 
 namespace vtd {
 
@@ -47,6 +48,7 @@ struct VisualizerOptions {
   /// rail displacement only).
   std::string scenario;
   std::vector<std::string> overrides;
+  CrossSectionOptions cross_section;  ///< the ~cross_section/* parameters
 };
 
 /// Reads the private parameters; throws ConfigError naming every bad one. When ~scenario is
@@ -83,12 +85,13 @@ class Visualizer {
 
   VisualizerOptions options_;
   std::optional<TrackIrregularity> irregularity_;
+  std::optional<CrossSection> cross_section_;
   tf2_ros::TransformBroadcaster broadcaster_;
   tf2_ros::StaticTransformBroadcaster static_broadcaster_;
   ros::Publisher markers_;
   ros::Subscriber wheelsets_sub_, vehicle_sub_, contacts_sub_;
   vehicle_track_dynamics::WheelsetStates::ConstPtr last_wheelsets_;
-  ros::Time last_wheelset_tf_, last_vehicle_tf_, last_markers_;
+  ros::Time last_wheelset_tf_, last_vehicle_tf_, last_contact_tf_, last_markers_;
   bool static_sent_ = false;
   std::vector<geometry_msgs::TransformStamped> transforms_;
   visualization_msgs::MarkerArray marker_array_;

@@ -1,0 +1,100 @@
+// The visualizer's cross-section view: one wheelset's wheel and rail profiles (the scenario's
+// profile files, placed by the core's WheelRailGeometry) in the y-z plane, with the contact
+// points, the normal and creep force arrows and Q, P and Q/P per wheel, drawn in a frame of its
+// own (`cross_section`) beside the vehicle. Also the `contact_<1L..4R>` TF frames of the
+// overview, which sit on the drawn wheels where the contacts are.
+#pragma once
+
+#include <geometry_msgs/TransformStamped.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "vehicle_track_dynamics/WheelRailContacts.h"
+#include "vehicle_track_dynamics/WheelsetStates.h"
+#include "vehicle_track_dynamics/core/contact/contact_geometry.hpp"
+#include "vehicle_track_dynamics/core/coupling/scenario.hpp"
+#include "vehicle_track_dynamics/core/track/track_irregularity.hpp"
+
+namespace vtd {
+
+namespace frames {
+constexpr const char* kCrossSection = "cross_section";
+/// "contact_1L" .. "contact_4R": wheelset number (1 = leading), then L or R.
+std::string contact(int wheelset, int side);
+}  // namespace frames
+
+/// Drawing settings of the cross-section (docs/ROS.md lists them with units).
+struct CrossSectionOptions {
+  int wheelset = 1;  ///< drawn wheelset, 1 = leading
+  /// Wheelset and rail displacements drawn this many times larger. 1 keeps the wheel-rail
+  /// clearances true: the flangeway clearance of S1002 on 60E1 is a few millimetres, so a
+  /// larger factor draws the flange into the rail.
+  double motion_scale = 1.0;
+  double zoom = 4.0;  ///< the whole drawing this many times larger than life
+  /// Each wheel-rail pair is drawn about a rail moved to +-half_spacing_m from the centre line
+  /// (life size, before zoom): the middle of the axle is left out so that a view of both rail
+  /// heads is large enough to show millimetres.
+  double half_spacing_m = 0.2;
+  double offset_y_m = -4.5;             ///< the frame's lateral place beside the vehicle (track y)
+  double force_scale_m_per_kn = 0.012;  ///< drawn arrow length per kN (drawing metres)
+};
+
+/// The wheel-rail geometry of a scenario's profile files and its vehicle and track (the
+/// placement and cant the simulation uses), without the contact table.
+WheelRailGeometry crossSectionGeometry(const Scenario& scenario);
+/// The same for the package's default pair (S1002 wheel on 60E1 rail, CRH2 on the ballasted
+/// track) under `config_dir`, for a bag played without its scenario.
+WheelRailGeometry defaultCrossSectionGeometry(const std::string& config_dir);
+
+/// The transform track -> cross_section: beside the drawn wheelset, at its x, orientation that
+/// of the track.
+geometry_msgs::TransformStamped crossSectionTransform(
+    const vehicle_track_dynamics::WheelsetStates& wheelsets, const ros::Time& stamp,
+    const CrossSectionOptions& options);
+
+/// Builds the cross-section markers into a fixed array allocated once: updates rewrite the
+/// points in place (the profiles keep their point counts).
+class CrossSection {
+ public:
+  CrossSection(WheelRailGeometry geometry, const CrossSectionOptions& options);
+
+  /// The markers (namespace "cross_section") for `wheelsets` and `contacts` at the contacts'
+  /// stamp (in the frame of crossSectionTransform()). `irregularity` (optional) is added to the
+  /// rails' displacement.
+  const visualization_msgs::MarkerArray& update(
+      const vehicle_track_dynamics::WheelsetStates& wheelsets,
+      const vehicle_track_dynamics::WheelRailContacts& contacts,
+      const TrackIrregularity* irregularity);
+
+  const WheelRailGeometry& geometry() const { return geometry_; }
+
+  /// Marker ids in the namespace "cross_section" (side: 0 left, 1 right).
+  static constexpr int kWheel = 0, kRail = 2, kAxle = 4, kContact = 5, kNormalForce = 7,
+                       kCreepForce = 9, kLoads = 11, kTitle = 13, kCount = 14;
+
+ private:
+  // Left-wheel polylines in profile coordinates; the right side is their mirror image.
+  struct Point2 {
+    double y, z;
+  };
+  /// A point (life size, track y-z of the drawn pose) into the drawing's coordinates.
+  geometry_msgs::Point drawn(int side, double y, double z) const;
+
+  WheelRailGeometry geometry_;
+  CrossSectionOptions options_;
+  std::vector<Point2> wheel_outline_;  // wheel profile (u, z_w) closed over the rim
+  std::vector<Point2> rail_outline_;   // canted rail relative to the twist centre (s, h)
+  visualization_msgs::MarkerArray markers_;
+};
+
+/// The transforms track -> contact_<1L..4R>: at each contact point on the drawn wheel of the
+/// overview (wheelset frames scaled by `motion_scale`), orientation that of the track.
+void contactTransforms(const vehicle_track_dynamics::WheelsetStates& wheelsets,
+                       const vehicle_track_dynamics::WheelRailContacts& contacts,
+                       double motion_scale, double wheel_radius_m,
+                       std::vector<geometry_msgs::TransformStamped>& out);
+
+}  // namespace vtd

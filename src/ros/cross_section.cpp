@@ -1,0 +1,333 @@
+#include "vehicle_track_dynamics/ros/cross_section.hpp"
+
+#include <tf2/LinearMath/Matrix3x3.h>
+#include <tf2/LinearMath/Quaternion.h>
+
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "vehicle_track_dynamics/core/common/errors.hpp"
+#include "vehicle_track_dynamics/core/contact/wheel_rail_contact.hpp"
+#include "vehicle_track_dynamics/core/track/track_parameters.hpp"
+#include "vehicle_track_dynamics/core/vehicle/vehicle_parameters.hpp"
+
+namespace vtd {
+
+namespace msg = vehicle_track_dynamics;
+using visualization_msgs::Marker;
+
+namespace frames {
+std::string contact(int wheelset, int side) {
+  return "contact_" + std::to_string(wheelset) + (side == 0 ? "L" : "R");
+}
+}  // namespace frames
+
+namespace {
+
+/// Height of the wheel rim drawn above the tread (m): the profile file ends at the flange and
+/// the field-side chamfer, so the outline is closed this far up.
+constexpr double kRimHeightM = 0.06;
+/// 60E1 below the measured head (EN 13674-1: height 172 mm, web 16.5 mm, foot 150 mm), drawn
+/// schematically so that the rail reads as a rail: (y toward the gauge side, z) in metres.
+constexpr std::array<std::array<double, 2>, 8> kRailBelowHead = {{{0.00825, -0.051},
+                                                                  {0.00825, -0.140},
+                                                                  {0.075, -0.160},
+                                                                  {0.075, -0.172},
+                                                                  {-0.075, -0.172},
+                                                                  {-0.075, -0.160},
+                                                                  {-0.00825, -0.140},
+                                                                  {-0.00825, -0.051}}};
+
+geometry_msgs::Point point(double x, double y, double z) {
+  geometry_msgs::Point p;
+  p.x = x;
+  p.y = y;
+  p.z = z;
+  return p;
+}
+
+Marker marker(const ros::Time& stamp, int id, int type, float r, float g, float b) {
+  Marker m;
+  m.header.frame_id = frames::kCrossSection;
+  m.header.stamp = stamp;
+  m.ns = "cross_section";
+  m.id = id;
+  m.type = type;
+  m.action = Marker::ADD;
+  m.pose.orientation.w = 1.0;
+  m.color.r = r;
+  m.color.g = g;
+  m.color.b = b;
+  m.color.a = 1.0f;
+  return m;
+}
+
+}  // namespace
+
+geometry_msgs::TransformStamped crossSectionTransform(const msg::WheelsetStates& wheelsets,
+                                                      const ros::Time& stamp,
+                                                      const CrossSectionOptions& options) {
+  geometry_msgs::TransformStamped frame;
+  frame.header.stamp = stamp;
+  frame.header.frame_id = "track";
+  frame.child_frame_id = frames::kCrossSection;
+  for (const msg::WheelsetState& w : wheelsets.wheelsets) {
+    if (w.index == options.wheelset) frame.transform.translation.x = w.x_m;
+  }
+  frame.transform.translation.y = options.offset_y_m;
+  frame.transform.rotation.w = 1.0;
+  return frame;
+}
+
+WheelRailGeometry crossSectionGeometry(const Scenario& scenario) {
+  ErrorCollector errors;
+  std::optional<VehicleParameters> vehicle;
+  std::optional<TrackParameters> track;
+  std::optional<Profile> wheel, rail;
+  auto collect = [&errors](auto& out, auto&& load) {
+    try {
+      out.emplace(load());
+    } catch (const ConfigError& e) {
+      errors.add(e.what());
+    }
+  };
+  collect(vehicle, [&] { return loadVehicleParameters(scenario.vehicle_file); });
+  collect(track, [&] { return loadTrackParameters(scenario.track_file); });
+  collect(wheel, [&] { return Profile::load(scenario.wheel_profile_file, ProfileKind::kWheel); });
+  collect(rail, [&] { return Profile::load(scenario.rail_profile_file, ProfileKind::kRail); });
+  errors.throwIfAny();
+  return WheelRailGeometry(std::move(*wheel), std::move(*rail),
+                           wheelRailPairSettings(*vehicle, *track));
+}
+
+WheelRailGeometry defaultCrossSectionGeometry(const std::string& config_dir) {
+  Scenario scenario;
+  scenario.vehicle_file = config_dir + "/vehicles/crh2.yaml";
+  scenario.track_file = config_dir + "/tracks/ballasted_two_layer.yaml";
+  scenario.wheel_profile_file = config_dir + "/profiles/s1002_wheel.csv";
+  scenario.rail_profile_file = config_dir + "/profiles/uic60_rail.csv";
+  return crossSectionGeometry(scenario);
+}
+
+CrossSection::CrossSection(WheelRailGeometry geometry, const CrossSectionOptions& options)
+    : geometry_(std::move(geometry)), options_(options) {
+  const Profile& wheel = geometry_.wheelProfile();
+  for (std::size_t i = 0; i < wheel.pointsY().size(); ++i) {
+    wheel_outline_.push_back({wheel.pointsY()[i], wheel.pointsZ()[i]});
+  }
+  const Point2 flange_end = wheel_outline_.back(), field_end = wheel_outline_.front();
+  wheel_outline_.push_back({flange_end.y, -kRimHeightM});
+  wheel_outline_.push_back({field_end.y, -kRimHeightM});
+  wheel_outline_.push_back(field_end);
+
+  // The rail canted about its twist centre as WheelRailGeometry places it: (s, h) relative to
+  // the twist centre, s toward the gauge side.
+  const WheelRailPairSettings& settings = geometry_.settings();
+  const double cant = std::atan(settings.rail_inclination);
+  const double c = std::cos(cant), s = std::sin(cant);
+  auto canted = [&](double y, double z) {
+    const double h = z + settings.rail_twist_centre_depth_m;
+    return Point2{y * c + h * s, -y * s + h * c};
+  };
+  const Profile& rail = geometry_.railProfile();
+  for (std::size_t i = 0; i < rail.pointsY().size(); ++i) {
+    rail_outline_.push_back(canted(rail.pointsY()[i], rail.pointsZ()[i]));
+  }
+  for (const auto& p : kRailBelowHead) rail_outline_.push_back(canted(p[0], p[1]));
+  rail_outline_.push_back(rail_outline_.front());
+
+  // Every marker and its points allocated here; update() only overwrites values.
+  markers_.markers.reserve(kCount);
+  for (int side = 0; side < 2; ++side) {
+    Marker wheel_line = marker({}, kWheel + side, Marker::LINE_STRIP, 0.55f, 0.6f, 0.7f);
+    wheel_line.scale.x = 0.012;
+    wheel_line.points.resize(wheel_outline_.size());
+    markers_.markers.push_back(wheel_line);
+  }
+  for (int side = 0; side < 2; ++side) {
+    Marker rail_line = marker({}, kRail + side, Marker::LINE_STRIP, 0.85f, 0.85f, 0.9f);
+    rail_line.scale.x = 0.012;
+    rail_line.points.resize(rail_outline_.size());
+    markers_.markers.push_back(rail_line);
+  }
+  Marker axle = marker({}, kAxle, Marker::LINE_STRIP, 0.6f, 0.6f, 0.6f);
+  axle.scale.x = 0.02;
+  axle.points.resize(2);
+  markers_.markers.push_back(axle);
+  for (int side = 0; side < 2; ++side) {
+    Marker sphere = marker({}, kContact + side, Marker::SPHERE, 1.0f, 0.85f, 0.1f);
+    sphere.scale.x = sphere.scale.y = sphere.scale.z = 0.05;
+    markers_.markers.push_back(sphere);
+  }
+  for (int side = 0; side < 2; ++side) {
+    Marker arrow = marker({}, kNormalForce + side, Marker::ARROW, 0.9f, 0.15f, 0.15f);
+    arrow.scale.x = 0.025;
+    arrow.scale.y = 0.06;
+    arrow.scale.z = 0.08;
+    arrow.points.resize(2);
+    markers_.markers.push_back(arrow);
+  }
+  for (int side = 0; side < 2; ++side) {
+    Marker arrow = marker({}, kCreepForce + side, Marker::ARROW, 0.2f, 0.8f, 0.3f);
+    arrow.scale.x = 0.025;
+    arrow.scale.y = 0.06;
+    arrow.scale.z = 0.08;
+    arrow.points.resize(2);
+    markers_.markers.push_back(arrow);
+  }
+  for (int side = 0; side < 2; ++side) {
+    Marker text = marker({}, kLoads + side, Marker::TEXT_VIEW_FACING, 1.0f, 1.0f, 1.0f);
+    text.scale.z = 0.08;
+    text.text.reserve(96);
+    markers_.markers.push_back(text);
+  }
+  Marker title = marker({}, kTitle, Marker::TEXT_VIEW_FACING, 1.0f, 1.0f, 1.0f);
+  title.scale.z = 0.09;
+  title.text.reserve(160);
+  markers_.markers.push_back(title);
+}
+
+geometry_msgs::Point CrossSection::drawn(int side, double y, double z) const {
+  // Each pair about its rail moved to +-half_spacing_m (see CrossSectionOptions).
+  const double shift = geometry_.railTwistCentreOffset() - options_.half_spacing_m;
+  const double y_panel = side == 0 ? y - shift : y + shift;
+  return point(0.0, options_.zoom * y_panel, options_.zoom * z);
+}
+
+const visualization_msgs::MarkerArray& CrossSection::update(const msg::WheelsetStates& wheelsets,
+                                                            const msg::WheelRailContacts& contacts,
+                                                            const TrackIrregularity* irregularity) {
+  const ros::Time stamp = contacts.header.stamp;
+  for (Marker& m : markers_.markers) m.header.stamp = stamp;
+  const msg::WheelsetState* ws = nullptr;
+  for (const msg::WheelsetState& w : wheelsets.wheelsets) {
+    if (w.index == options_.wheelset) ws = &w;
+  }
+  if (ws == nullptr) return markers_;
+
+  const double m = options_.motion_scale;
+  const double r0 = geometry_.settings().nominal_wheel_radius_m;
+  const double taping = geometry_.tapingLineOffset();
+  const double twist_y = geometry_.railTwistCentreOffset();
+  const double twist_z = geometry_.railTwistCentreHeight();
+  IrregularitySample j;
+  if (irregularity) j = irregularity->at(ws->x_m);
+  const double k = options_.force_scale_m_per_kn * 1e-3;
+
+  std::array<geometry_msgs::Point, 2> rim_inner;
+  for (int side = 0; side < 2; ++side) {
+    // The left wheel's problem; the right one is its mirror image (sign = -1 on y and roll).
+    const double sign = side == 0 ? 1.0 : -1.0;
+    const double lateral = sign * m * ws->lateral_m;
+    const double roll = sign * m * ws->roll_rad;
+    const double cr = std::cos(roll), sr = std::sin(roll);
+    const double centre_z = r0 + m * ws->vertical_m;
+    Marker& wheel_line = markers_.markers[kWheel + side];
+    for (std::size_t i = 0; i < wheel_outline_.size(); ++i) {
+      // The wheel's cross-section at zero yaw: axial position b = taping - u from the
+      // centre, radius r0 + z_w below the axle (WheelRailGeometry's contact locus).
+      const double b = taping - wheel_outline_[i].y;
+      const double r = r0 + wheel_outline_[i].z;
+      wheel_line.points[i] =
+          drawn(side, sign * (lateral + b * cr + r * sr), centre_z + b * sr - r * cr);
+    }
+    rim_inner[side] = wheel_line.points[wheel_outline_.size() - 3];
+
+    const msg::WheelRailContact* c = nullptr;
+    for (const msg::WheelRailContact& candidate : contacts.contacts) {
+      if (candidate.wheelset == options_.wheelset && candidate.side == side) c = &candidate;
+    }
+    const double rail_lateral =
+        (c ? c->rail_lateral_m : 0.0) + (side == 0 ? j.left_lateral_m : j.right_lateral_m);
+    const double rail_vertical =
+        (c ? c->rail_vertical_m : 0.0) + (side == 0 ? j.left_vertical_m : j.right_vertical_m);
+    // Left rail: its local s axis points to -y from the twist centre.
+    const double centre_y = twist_y + sign * m * rail_lateral;
+    const double rail_z = twist_z + m * rail_vertical;
+    Marker& rail_line = markers_.markers[kRail + side];
+    for (std::size_t i = 0; i < rail_outline_.size(); ++i) {
+      rail_line.points[i] =
+          drawn(side, sign * (centre_y - rail_outline_[i].y), rail_z + rail_outline_[i].z);
+    }
+
+    Marker& sphere = markers_.markers[kContact + side];
+    Marker& normal = markers_.markers[kNormalForce + side];
+    Marker& creep = markers_.markers[kCreepForce + side];
+    Marker& loads = markers_.markers[kLoads + side];
+    const float alpha = c && c->in_contact ? 1.0f : 0.0f;
+    sphere.color.a = normal.color.a = creep.color.a = alpha;
+    loads.pose.position = drawn(side, sign * twist_y, -0.21);
+    if (c == nullptr) {
+      loads.text = "no contact message";
+      continue;
+    }
+    // The contact point moved with the drawn rail (it is exact at motion scale 1).
+    const double py = c->contact_on_rail.y + (m - 1.0) * rail_lateral;
+    const double pz = c->contact_on_rail.z + (m - 1.0) * rail_vertical;
+    sphere.pose.position = drawn(side, py, pz);
+    // Normal on the wheel (0, -s sin a, cos a); the creep force is the rest of (Q, P) in the
+    // y-z plane, whatever the sign convention of its contact axes.
+    const double a = c->contact_angle_rad;
+    const double ny = -sign * std::sin(a), nz = std::cos(a);
+    const double n = c->normal_force_n;
+    const geometry_msgs::Point base = sphere.pose.position;
+    normal.points[0] = base;
+    normal.points[1] = point(0.0, base.y + k * n * ny, base.z + k * n * nz);
+    creep.points[0] = base;
+    creep.points[1] = point(0.0, base.y + k * (c->lateral_force_n - n * ny),
+                            base.z + k * (c->vertical_force_n - n * nz));
+    char text[96];
+    const double p = c->vertical_force_n;
+    std::snprintf(text, sizeof text, "%s: Q %.1f kN  P %.1f kN\nQ/P %.3f", side == 0 ? "L" : "R",
+                  c->lateral_force_n * 1e-3, p * 1e-3,
+                  std::abs(p) > 1.0 ? c->lateral_force_n / p : 0.0);
+    loads.text = text;
+  }
+  Marker& axle = markers_.markers[kAxle];
+  axle.points[0] = rim_inner[0];
+  axle.points[1] = rim_inner[1];
+
+  Marker& title = markers_.markers[kTitle];
+  title.pose.position = point(0.0, 0.0, options_.zoom * -0.26);
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "wheelset %d  t = %.3f s  y = %+.2f mm  roll = %+.2f mrad  motion x%g  "
+                "force: 1 m = %g kN",
+                options_.wheelset, stamp.toSec(), ws->lateral_m * 1e3, ws->roll_rad * 1e3, m,
+                1.0 / options_.force_scale_m_per_kn);
+  title.text = text;
+  return markers_;
+}
+
+void contactTransforms(const msg::WheelsetStates& wheelsets, const msg::WheelRailContacts& contacts,
+                       double motion_scale, double wheel_radius_m,
+                       std::vector<geometry_msgs::TransformStamped>& out) {
+  out.clear();
+  const double s = motion_scale;
+  for (const msg::WheelRailContact& c : contacts.contacts) {
+    const msg::WheelsetState* ws = nullptr;
+    for (const msg::WheelsetState& w : wheelsets.wheelsets) {
+      if (w.index == c.wheelset) ws = &w;
+    }
+    if (ws == nullptr) continue;
+    // The contact point relative to the wheelset centre carries the true roll and yaw; the
+    // drawn wheelset turns by motion_scale times them, so the point turns along.
+    tf2::Quaternion true_pose, drawn_pose;
+    true_pose.setRPY(ws->roll_rad, 0.0, ws->yaw_rad);
+    drawn_pose.setRPY(s * ws->roll_rad, 0.0, s * ws->yaw_rad);
+    const tf2::Vector3 offset(c.contact_on_wheel.x, c.contact_on_wheel.y, c.contact_on_wheel.z);
+    const tf2::Vector3 on_drawn = tf2::quatRotate(drawn_pose * true_pose.inverse(), offset);
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = contacts.header.stamp;
+    t.header.frame_id = "track";
+    t.child_frame_id = frames::contact(c.wheelset, c.side);
+    t.transform.translation.x = ws->x_m + on_drawn.x();
+    t.transform.translation.y = s * ws->lateral_m + on_drawn.y();
+    t.transform.translation.z = wheel_radius_m + s * ws->vertical_m + on_drawn.z();
+    t.transform.rotation.w = 1.0;
+    out.push_back(t);
+  }
+}
+
+}  // namespace vtd
