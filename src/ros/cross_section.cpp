@@ -198,7 +198,8 @@ geometry_msgs::Point CrossSection::drawn(int side, double y, double z) const {
 const visualization_msgs::MarkerArray& CrossSection::update(const msg::WheelsetStates& wheelsets,
                                                             const msg::WheelRailContacts& contacts,
                                                             const TrackIrregularity* irregularity) {
-  const ros::Time stamp = contacts.header.stamp;
+  // The stamp of the cross_section frame they are drawn in (crossSectionTransform()).
+  const ros::Time stamp = wheelsets.header.stamp;
   for (Marker& m : markers_.markers) m.header.stamp = stamp;
   const msg::WheelsetState* ws = nullptr;
   for (const msg::WheelsetState& w : wheelsets.wheelsets) {
@@ -215,6 +216,23 @@ const visualization_msgs::MarkerArray& CrossSection::update(const msg::WheelsetS
   if (irregularity) j = irregularity->at(ws->x_m);
   const double k = options_.force_scale_m_per_kn * 1e-3;
 
+  std::array<const msg::WheelRailContact*, 2> contact = {nullptr, nullptr};
+  for (const msg::WheelRailContact& c : contacts.contacts) {
+    if (c.wheelset == options_.wheelset && c.side < 2) contact[c.side] = &c;
+  }
+  // The wheelset's height over the undisplaced rail top: its state is measured from the static
+  // equilibrium, which sits lower by the static deflection of the track, so take the centre
+  // from the contacts (point on the rail minus the point relative to the centre).
+  double vertical = ws->vertical_m;
+  double sum = 0.0;
+  int in_contact = 0;
+  for (const msg::WheelRailContact* c : contact) {
+    if (c == nullptr || !c->in_contact) continue;
+    sum += c->contact_on_rail.z - c->contact_on_wheel.z - r0;
+    ++in_contact;
+  }
+  if (in_contact > 0) vertical = sum / in_contact;
+
   std::array<geometry_msgs::Point, 2> rim_inner;
   for (int side = 0; side < 2; ++side) {
     // The left wheel's problem; the right one is its mirror image (sign = -1 on y and roll).
@@ -222,7 +240,7 @@ const visualization_msgs::MarkerArray& CrossSection::update(const msg::WheelsetS
     const double lateral = sign * m * ws->lateral_m;
     const double roll = sign * m * ws->roll_rad;
     const double cr = std::cos(roll), sr = std::sin(roll);
-    const double centre_z = r0 + m * ws->vertical_m;
+    const double centre_z = r0 + m * vertical;
     Marker& wheel_line = markers_.markers[kWheel + side];
     for (std::size_t i = 0; i < wheel_outline_.size(); ++i) {
       // The wheel's cross-section at zero yaw: axial position b = taping - u from the
@@ -234,10 +252,7 @@ const visualization_msgs::MarkerArray& CrossSection::update(const msg::WheelsetS
     }
     rim_inner[side] = wheel_line.points[wheel_outline_.size() - 3];
 
-    const msg::WheelRailContact* c = nullptr;
-    for (const msg::WheelRailContact& candidate : contacts.contacts) {
-      if (candidate.wheelset == options_.wheelset && candidate.side == side) c = &candidate;
-    }
+    const msg::WheelRailContact* c = contact[side];
     const double rail_lateral =
         (c ? c->rail_lateral_m : 0.0) + (side == 0 ? j.left_lateral_m : j.right_lateral_m);
     const double rail_vertical =
@@ -319,7 +334,7 @@ void contactTransforms(const msg::WheelsetStates& wheelsets, const msg::WheelRai
     const tf2::Vector3 offset(c.contact_on_wheel.x, c.contact_on_wheel.y, c.contact_on_wheel.z);
     const tf2::Vector3 on_drawn = tf2::quatRotate(drawn_pose * true_pose.inverse(), offset);
     geometry_msgs::TransformStamped t;
-    t.header.stamp = contacts.header.stamp;
+    t.header.stamp = wheelsets.header.stamp;
     t.header.frame_id = "track";
     t.child_frame_id = frames::contact(c.wheelset, c.side);
     t.transform.translation.x = ws->x_m + on_drawn.x();

@@ -369,12 +369,16 @@ void Visualizer::onContacts(const msg::WheelRailContacts::ConstPtr& message) {
   if (!last_wheelsets_) return;
   const TrackIrregularity* irregularity = irregularity_ ? &*irregularity_ : nullptr;
   const bool markers_due = due(message->header.stamp, last_markers_, options_.marker_rate_hz);
-  if (due(message->header.stamp, last_contact_tf_, options_.tf_rate_hz) || markers_due) {
+  // The contact and cross-section frames take the wheelsets' stamp, as their positions do (the
+  // two topics arrive on their own connections, a few samples apart in playback).
+  const ros::Time& frame_stamp = last_wheelsets_->header.stamp;
+  if (frame_stamp != last_contact_tf_ &&
+      (markers_due || due(frame_stamp, last_contact_tf_, options_.tf_rate_hz))) {
+    last_contact_tf_ = frame_stamp;
     contactTransforms(*last_wheelsets_, *message, options_.motion_scale, options_.wheel_radius_m,
                       transforms_);
-    // The cross-section's markers are drawn in its frame: it goes out with them.
     transforms_.push_back(
-        crossSectionTransform(*last_wheelsets_, message->header.stamp, options_.cross_section));
+        crossSectionTransform(*last_wheelsets_, frame_stamp, options_.cross_section));
     broadcaster_.sendTransform(transforms_);
   }
   if (!markers_due) return;

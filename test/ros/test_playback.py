@@ -86,20 +86,26 @@ class PlaybackTest(unittest.TestCase):
         self.assertGreater(t.x, 0.5 * DURATION_S * 100 / 3.6)
 
     def test_contact_frames_sit_on_the_rails(self):
-        wheelset = self.lookup("wheelset_1")
         for name, sign in (("contact_1L", 1.0), ("contact_1R", -1.0)):
             t = self.lookup(name)
-            self.assertAlmostEqual(t.x, wheelset.x, delta=0.01, msg=name)
             self.assertAlmostEqual(t.y, sign * 0.75, delta=0.03, msg=name)
             self.assertAlmostEqual(t.z, 0.0, delta=0.01, msg=name)
+            # Under the wheelset centre, a rolling radius below it (at their latest common stamp).
+            r = self.buffer.lookup_transform("wheelset_1", name,
+                                             rospy.Time(0)).transform.translation
+            self.assertAlmostEqual(r.x, 0.0, delta=0.01, msg=name)
+            self.assertAlmostEqual(r.z, -WHEEL_RADIUS_M, delta=0.01, msg=name)
         for wheelset_number in range(1, 5):
             for side in "LR":
                 self.lookup("contact_%d%s" % (wheelset_number, side))
 
     def test_cross_section_frame_beside_the_leading_wheelset(self):
         t = self.lookup("cross_section")
-        self.assertAlmostEqual(t.x, self.lookup("wheelset_1").x, delta=0.5)
         self.assertAlmostEqual(t.y, CROSS_SECTION_Y_M, delta=1e-9)
+        self.assertAlmostEqual(t.z, 0.0, delta=1e-9)
+        r = self.buffer.lookup_transform("wheelset_1", "cross_section",
+                                         rospy.Time(0)).transform.translation
+        self.assertAlmostEqual(r.x, 0.0, delta=1e-6)
 
     def test_overview_markers_arrived(self):
         with self.lock:

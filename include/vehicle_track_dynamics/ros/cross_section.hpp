@@ -61,9 +61,9 @@ class CrossSection {
  public:
   CrossSection(WheelRailGeometry geometry, const CrossSectionOptions& options);
 
-  /// The markers (namespace "cross_section") for `wheelsets` and `contacts` at the contacts'
-  /// stamp (in the frame of crossSectionTransform()). `irregularity` (optional) is added to the
-  /// rails' displacement.
+  /// The markers (namespace "cross_section") for `wheelsets` and `contacts`, stamped like the
+  /// wheelsets (the frame of crossSectionTransform() at that stamp). `irregularity` (optional) is
+  /// added to the rails' displacement.
   const visualization_msgs::MarkerArray& update(
       const vehicle_track_dynamics::WheelsetStates& wheelsets,
       const vehicle_track_dynamics::WheelRailContacts& contacts,
@@ -90,8 +90,9 @@ class CrossSection {
   visualization_msgs::MarkerArray markers_;
 };
 
-/// The transforms track -> contact_<1L..4R>: at each contact point on the drawn wheel of the
-/// overview (wheelset frames scaled by `motion_scale`), orientation that of the track.
+/// The transforms track -> contact_<1L..4R> at the wheelsets' stamp: at each contact point on
+/// the drawn wheel of the overview (wheelset frames scaled by `motion_scale`), orientation that
+/// of the track.
 void contactTransforms(const vehicle_track_dynamics::WheelsetStates& wheelsets,
                        const vehicle_track_dynamics::WheelRailContacts& contacts,
                        double motion_scale, double wheel_radius_m,
