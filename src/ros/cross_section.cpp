@@ -183,7 +183,7 @@ CrossSection::CrossSection(WheelRailGeometry geometry, const CrossSectionOptions
     markers_.markers.push_back(text);
   }
   Marker title = marker({}, kTitle, Marker::TEXT_VIEW_FACING, 1.0f, 1.0f, 1.0f);
-  title.scale.z = 0.09;
+  title.scale.z = 0.08;
   title.text.reserve(160);
   markers_.markers.push_back(title);
 }
@@ -215,6 +215,7 @@ const visualization_msgs::MarkerArray& CrossSection::update(const msg::WheelsetS
   IrregularitySample j;
   if (irregularity) j = irregularity->at(ws->x_m);
   const double k = options_.force_scale_m_per_kn * 1e-3;
+  const double k_creep = options_.creep_force_scale_m_per_kn * 1e-3;
 
   std::array<const msg::WheelRailContact*, 2> contact = {nullptr, nullptr};
   for (const msg::WheelRailContact& c : contacts.contacts) {
@@ -290,8 +291,8 @@ const visualization_msgs::MarkerArray& CrossSection::update(const msg::WheelsetS
     normal.points[0] = base;
     normal.points[1] = point(0.0, base.y + k * n * ny, base.z + k * n * nz);
     creep.points[0] = base;
-    creep.points[1] = point(0.0, base.y + k * (c->lateral_force_n - n * ny),
-                            base.z + k * (c->vertical_force_n - n * nz));
+    creep.points[1] = point(0.0, base.y + k_creep * (c->lateral_force_n - n * ny),
+                            base.z + k_creep * (c->vertical_force_n - n * nz));
     char text[96];
     const double p = c->vertical_force_n;
     std::snprintf(text, sizeof text, "%s: Q %.1f kN  P %.1f kN\nQ/P %.3f", side == 0 ? "L" : "R",
@@ -304,13 +305,14 @@ const visualization_msgs::MarkerArray& CrossSection::update(const msg::WheelsetS
   axle.points[1] = rim_inner[1];
 
   Marker& title = markers_.markers[kTitle];
-  title.pose.position = point(0.0, 0.0, options_.zoom * -0.26);
+  title.pose.position = point(0.0, 0.0, options_.zoom * -0.275);
   char text[160];
   std::snprintf(text, sizeof text,
-                "wheelset %d  t = %.3f s  y = %+.2f mm  roll = %+.2f mrad  motion x%g  "
-                "force: 1 m = %g kN",
+                "wheelset %d  t = %.3f s  y = %+.2f mm  roll = %+.2f mrad\n"
+                "motion x%g  drawn x%g  1 m: normal %.0f kN, creep %.1f kN",
                 options_.wheelset, stamp.toSec(), ws->lateral_m * 1e3, ws->roll_rad * 1e3, m,
-                1.0 / options_.force_scale_m_per_kn);
+                options_.zoom, 1.0 / options_.force_scale_m_per_kn,
+                1.0 / options_.creep_force_scale_m_per_kn);
   title.text = text;
   return markers_;
 }

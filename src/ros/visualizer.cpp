@@ -153,8 +153,8 @@ void buildMarkers(const msg::WheelsetStates& wheelsets, const msg::WheelRailCont
   for (const msg::WheelsetState& w : wheelsets.wheelsets) {
     const std::string frame = frames::wheelset(w.index);
     for (int side = 0; side < 2; ++side) {
-      Marker wheel = marker(frame, stamp, "wheels", 2 * w.index + side, Marker::CYLINDER, 0.25f,
-                            0.25f, 0.28f, 1.0f);
+      Marker wheel = marker(frame, stamp, "wheels", 2 * w.index + side, Marker::CYLINDER, 0.5f,
+                            0.5f, 0.56f, 1.0f);
       wheel.pose.position.y = side == 0 ? d0 : -d0;
       wheel.pose.orientation = along_y;
       wheel.scale.x = wheel.scale.y = 2.0 * r0;
@@ -282,6 +282,7 @@ VisualizerOptions readVisualizerOptions(const ros::NodeHandle& node,
   positive("cross_section/zoom", section.zoom);
   positive("cross_section/half_spacing_m", section.half_spacing_m);
   positive("cross_section/force_scale_m_per_kn", section.force_scale_m_per_kn);
+  positive("cross_section/creep_force_scale_m_per_kn", section.creep_force_scale_m_per_kn);
   XmlRpc::XmlRpcValue raw;
   if (private_node.getParam("cross_section/offset_y_m", raw)) {
     if (raw.getType() == XmlRpc::XmlRpcValue::TypeInt) {
