@@ -39,7 +39,10 @@ struct CrossSectionOptions {
   /// heads is large enough to show millimetres.
   double half_spacing_m = 0.2;
   double offset_y_m = -4.5;             ///< the frame's lateral place beside the vehicle (track y)
-  double force_scale_m_per_kn = 0.012;  ///< drawn arrow length per kN (drawing metres)
+  double force_scale_m_per_kn = 0.012;  ///< normal force: drawn arrow length per kN (drawing m)
+  /// Creep force: drawn arrow length per kN (drawing m); longer than the normal force's, as the
+  /// creep forces are a few per cent of it.
+  double creep_force_scale_m_per_kn = 0.12;
 };
 
 /// The wheel-rail geometry of a scenario's profile files and its vehicle and track (the
