@@ -49,6 +49,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED)
 find_package(benchmark QUIET)
 
 # The Python analysis package (src/vehicle_track_dynamics/), when present.
@@ -63,7 +64,8 @@ add_message_files(FILES
   WheelRailContacts.msg
   RigidBodyState.msg
   VehicleState.msg
-  SolverStatus.msg)
+  SolverStatus.msg
+  ScenarioDescription.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
@@ -104,10 +106,24 @@ add_library(vehicle_track_dynamics_core
   src/core/coupling/step_limit.cpp
   src/core/coupling/scenario.cpp
   src/core/coupling/scenario_models.cpp
+  src/core/coupling/scenario_description.cpp
   src/core/coupling/simulation.cpp
 )
 target_include_directories(vehicle_track_dynamics_core PUBLIC include)
-target_link_libraries(vehicle_track_dynamics_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads)
+target_link_libraries(vehicle_track_dynamics_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads
+  PRIVATE OpenSSL::Crypto)
+# Which build ran a scenario (ScenarioDescription): package.xml's version, read by
+# catkin_package(), and the commit at configure time ("unknown" without git or outside a
+# checkout; re-run cmake to refresh it after a commit).
+execute_process(COMMAND git describe --always --dirty
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+  OUTPUT_VARIABLE VTD_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+  RESULT_VARIABLE VTD_GIT_RESULT ERROR_QUIET)
+if(NOT VTD_GIT_RESULT EQUAL 0 OR VTD_GIT_COMMIT STREQUAL "")
+  set(VTD_GIT_COMMIT "unknown")
+endif()
+set_source_files_properties(src/core/coupling/scenario_description.cpp PROPERTIES
+  COMPILE_DEFINITIONS "VTD_PACKAGE_VERSION=\"${vehicle_track_dynamics_VERSION}\";VTD_GIT_COMMIT=\"${VTD_GIT_COMMIT}\"")
 target_compile_definitions(vehicle_track_dynamics_core PUBLIC EIGEN_MPL2_ONLY)
 
 # ---------------------------------------------------------------------------
@@ -199,6 +215,7 @@ if(CATKIN_ENABLE_TESTING)
       test_step_limit
       test_worker_team
       test_scenario
+      test_scenario_description
       test_allocation
       test_profile
       test_contact_geometry

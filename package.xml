@@ -26,6 +26,7 @@
   <depend>yaml-cpp</depend>
   <build_depend>nlohmann-json-dev</build_depend>
   <build_depend>libcli11-dev</build_depend>
+  <depend>libssl-dev</depend>
 
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

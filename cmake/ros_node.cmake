@@ -23,7 +23,8 @@ install(TARGETS vehicle_track_dynamics_node simulator visualizer
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # rostests: the live node (topics, rates, clock, stamps, loads, services), real-time tracking,
-# and the node as a process (bad input, SIGINT during recording). A few tens of seconds each.
+# the node as a process (bad input, SIGINT during recording), and the playback of a simulate
+# bag into the visualizer (the irregularity from the bag's scenario message). A few tens of seconds each.
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # Each launch file parses and names packages and nodes that exist (roslaunch-check); the
@@ -36,6 +37,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/process.test
     ARGS simulator:=${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/simulator
     DEPENDENCIES simulator)
+  add_rostest(test/ros/playback.test
+    ARGS simulate:=${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/simulate
+      visualizer:=${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/visualizer
+    DEPENDENCIES simulate visualizer)
 endif()
 if(CATKIN_ENABLE_TESTING)
   # The workspace is the devel space's parent, where scripts/rviz_snapshot finds devel/setup.bash.

@@ -2,7 +2,8 @@
 <!-- Plays a recorded bag (the simulator's own, a `simulate` tool bag, or `rosbag record`) with
      rosbag play's clock option into the visualizer and rviz, under simulated time.
        roslaunch vehicle_track_dynamics playback.launch bag:=/tmp/run.bag rate:=0.2
-     scenario:=FILE (optional) draws that scenario's irregularity into the rails. -->
+     The bag's latched scenario message gives the irregularity drawn into the rails;
+     scenario:=FILE is only for a bag without one (e.g. `rosbag record` of other topics). -->
 <launch>
   <!-- The bag file (absolute path). -->
   <arg name="bag"/>

@@ -2,6 +2,8 @@
 
 #include <rosbag/exceptions.h>
 
+#include <boost/make_shared.hpp>
+
 #include "vehicle_track_dynamics/core/common/errors.hpp"
 
 namespace vtd {
@@ -16,6 +18,14 @@ BagRecorder::BagRecorder(const Options& options)
     bag_.open(options_.path, rosbag::bagmode::Write);
     bag_.setCompression(options_.lz4 ? rosbag::compression::LZ4
                                      : rosbag::compression::Uncompressed);
+    if (options_.scenario) {
+      // Before every sample (they start at t = 1 / rate > 0); rosbag cannot store time zero.
+      auto header = boost::make_shared<ros::M_string>();
+      (*header)["latching"] = "1";
+      (*header)["callerid"] = "/vehicle_track_dynamics";
+      bag_.write(options_.topic_namespace + "/" + topics::kScenario, ros::TIME_MIN,
+                 *options_.scenario, header);
+    }
   } catch (const rosbag::BagException& e) {
     throw Error("cannot open bag '" + options_.path + "' for writing: " + e.what());
   }
@@ -63,10 +73,12 @@ void BagRecorder::close() {
   bag_.close();
 }
 
-std::unique_ptr<OutputSink> openBagSink(const std::string& path, bool lz4) {
+std::unique_ptr<OutputSink> openBagSink(const std::string& path, bool lz4,
+                                        const ScenarioDescription& scenario) {
   BagRecorder::Options options;
   options.path = path;
   options.lz4 = lz4;
+  options.scenario = ros_conversions::toMessage(scenario);
   return std::make_unique<BagRecorder>(options);
 }
 

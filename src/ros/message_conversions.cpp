@@ -144,5 +144,18 @@ void toMessage(const Simulation& simulation, const SimulationState& state, doubl
   message.steps_per_second = steps_per_second;
 }
 
+vehicle_track_dynamics::ScenarioDescription toMessage(const ScenarioDescription& description) {
+  vehicle_track_dynamics::ScenarioDescription message;
+  message.yaml = description.yaml;
+  for (const ModelFileChecksum& file : description.files) {
+    message.file_keys.push_back(file.key);
+    message.file_names.push_back(file.path);
+    message.file_sha256.push_back(file.sha256);
+  }
+  message.package_version = description.package_version;
+  message.git_commit = description.git_commit;
+  return message;
+}
+
 }  // namespace ros_conversions
 }  // namespace vtd

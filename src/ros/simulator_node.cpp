@@ -8,6 +8,7 @@
 #include "vehicle_track_dynamics/core/common/errors.hpp"
 #include "vehicle_track_dynamics/core/common/exit_code.hpp"
 #include "vehicle_track_dynamics/core/coupling/coupling_iteration.hpp"
+#include "vehicle_track_dynamics/core/coupling/scenario_description.hpp"
 
 #ifndef VTD_DEFAULT_SCENARIO
 #define VTD_DEFAULT_SCENARIO "config/scenarios/periodic_alignment.yaml"
@@ -239,8 +240,14 @@ SimulatorNode::SimulatorNode(ros::NodeHandle node, const SimulatorOptions& optio
   ros_conversions::toMessage(*simulation_, state_, vehicle_->message());
   ros_conversions::toMessage(*simulation_, state_, 0.0, 0.0, solver_->message());
 
+  const msg::ScenarioDescription description =
+      ros_conversions::toMessage(describeScenario(scenario_));
+  scenario_publisher_ = node_.advertise<msg::ScenarioDescription>(topics::kScenario, 1, true);
+  scenario_publisher_.publish(description);
+
   if (options_.record) {
     BagRecorder::Options bag;
+    bag.scenario = description;
     bag.path = options_.bag;
     bag.lz4 = options_.bag_lz4;
     // The bag's topics are the live ones, so that playback feeds the same subscribers.

@@ -295,6 +295,21 @@ Visualizer::Visualizer(ros::NodeHandle node, const VisualizerOptions& options) :
   wheelsets_sub_ = node.subscribe(topics::kWheelsets, 20, &Visualizer::onWheelsets, this);
   vehicle_sub_ = node.subscribe(topics::kVehicle, 20, &Visualizer::onVehicle, this);
   contacts_sub_ = node.subscribe(topics::kContacts, 20, &Visualizer::onContacts, this);
+  scenario_sub_ = node.subscribe(topics::kScenario, 1, &Visualizer::onScenario, this);
+}
+
+void Visualizer::onScenario(const msg::ScenarioDescription::ConstPtr& message) {
+  // A looping playback sends the latched message again; the models are built once per scenario.
+  if (message->yaml == scenario_yaml_) return;
+  const std::string source = scenario_sub_.getTopic();
+  try {
+    irregularity_ = buildIrregularity(loadScenarioText(message->yaml, source));
+    scenario_yaml_ = message->yaml;
+    ROS_INFO("drawing the irregularity of the scenario on '%s' into the rails", source.c_str());
+  } catch (const std::exception& e) {
+    ROS_WARN("cannot load the scenario on '%s' (%s); %s", source.c_str(), e.what(),
+             irregularity_ ? "keeping the one of ~scenario" : "drawing the elastic rails only");
+  }
 }
 
 bool Visualizer::due(const ros::Time& stamp, ros::Time& last, double rate_hz) {

@@ -181,7 +181,7 @@ int runSimulateTool(int argc, char** argv, std::ostream& out, std::ostream& err,
     if (!options.csv.empty()) outputs.push_back(std::make_unique<SimulationCsvWriter>(options.csv));
     if (!options.bag.empty()) {
       if (!sinks.open_bag) throw ConfigError({"--bag: this build of simulate writes no bags"});
-      outputs.push_back(sinks.open_bag(options.bag, options.lz4));
+      outputs.push_back(sinks.open_bag(options.bag, options.lz4, describeScenario(*scenario)));
     }
   } catch (const ConfigError& e) {
     err << "simulate: invalid input:\n" << e.what() << "\n";

@@ -1,6 +1,7 @@
 // The `simulate` front end end to end: bad input exits 2 naming the problem; a short scenario
-// writes the CSV columns, the summary keys and a bag with the four topics; a diverging run exits
-// 3 naming time, step and quantity and still leaves a readable bag.
+// writes the CSV columns, the summary keys and a bag with the four topics after the scenario
+// message; a diverging run exits 3 naming time, step and quantity and still leaves a readable
+// bag.
 #include <gtest/gtest.h>
 
 #include <rosbag/bag.h>
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "vehicle_track_dynamics/core/coupling/scenario_description.hpp"
 #include "vehicle_track_dynamics/ros/bag_recorder.hpp"
 #include "vehicle_track_dynamics/tools/csv_writer.hpp"
 #include "vehicle_track_dynamics/tools/simulate_tool.hpp"
@@ -156,9 +158,36 @@ TEST(SimulateTool, ShortScenarioWritesCsvSummaryAndBag) {
     EXPECT_EQ(counts.at(topic), 50) << topic;
   }
   rosbag::Bag reader(bag, rosbag::bagmode::Read);
-  rosbag::View view(reader);
-  EXPECT_NEAR(view.getEndTime().toSec(), 0.05, 1e-9);
-  EXPECT_NEAR(view.getBeginTime().toSec(), 0.001, 1e-9);
+  rosbag::View samples(reader, rosbag::TopicQuery({"/vehicle_track/wheelsets"}));
+  EXPECT_NEAR(samples.getEndTime().toSec(), 0.05, 1e-9);
+  EXPECT_NEAR(samples.getBeginTime().toSec(), 0.001, 1e-9);
+
+  // The scenario: one message, the bag's first, latched for playback, describing this run.
+  ASSERT_EQ(counts.count("/vehicle_track/scenario"), 1u);
+  EXPECT_EQ(counts.at("/vehicle_track/scenario"), 1);
+  rosbag::View all(reader);
+  const rosbag::MessageInstance& first = *all.begin();
+  ASSERT_EQ(first.getTopic(), "/vehicle_track/scenario");
+  EXPECT_LT(first.getTime().toSec(), 0.001);
+  EXPECT_EQ(first.getConnectionHeader()->at("latching"), "1");
+  const auto description = first.instantiate<vehicle_track_dynamics::ScenarioDescription>();
+  ASSERT_TRUE(description);
+  const Scenario described = loadScenarioText(description->yaml, "bag");
+  const Scenario expected = loadScenario(kScenario, {"duration_s=0.05", "solver.method=wlse"});
+  EXPECT_EQ(described.resolved_yaml, expected.resolved_yaml);
+  EXPECT_EQ(described.duration_s, 0.05);
+  EXPECT_EQ(described.solver.method, CouplingMethod::kWlse);
+  const std::vector<std::string> files = {expected.vehicle_file, expected.track_file,
+                                          expected.wheel_profile_file, expected.rail_profile_file};
+  EXPECT_EQ(description->file_names, files);
+  ASSERT_EQ(description->file_sha256.size(), files.size());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    EXPECT_EQ(description->file_sha256[i], sha256OfFile(files[i])) << files[i];
+  }
+  EXPECT_EQ(description->file_keys,
+            (std::vector<std::string>{"vehicle", "track", "wheel_profile", "rail_profile"}));
+  EXPECT_EQ(description->package_version, packageVersion());
+  EXPECT_EQ(description->git_commit, gitCommit());
 }
 
 TEST(SimulateTool, DivergenceExitsThreeAndLeavesAReadableBag) {

@@ -1,9 +1,11 @@
-"""End to end: simulate a short run to a bag, then report, bag_to_csv, compare and sweep.
+"""End to end: simulate a short run to a bag, then report, bag_to_csv, compare and sweep, with
+the summary JSON beside the bag and without it (the bag's scenario message alone).
 
 Skipped when no `simulate` binary exists ($VTD_SIMULATE, <repo>/build/devel/...,
 /tmp/ws/devel/...).
 """
 import csv
+import hashlib
 import os
 import re
 import shutil
@@ -73,7 +75,7 @@ class EndToEndTest(unittest.TestCase):
     def test_report_numbers_match_module(self):
         with open(os.path.join(self.report_dir, 'report.md')) as f:
             text = f.read()
-        # The report found run.json next to the bag and the scenario it names.
+        # The report found run.json next to the bag; the scenario is the bag's.
         summary = load_summary(self.summary)
         analysis = analyse(read_run(self.bag), summary=summary, scenario=load_scenario(SCENARIO))
         rows = table_rows(text, 'Index')
@@ -91,6 +93,59 @@ class EndToEndTest(unittest.TestCase):
         steps = table_rows(text, 'Evaluations per step')[0]
         hist = summary['iterations_histogram']
         self.assertEqual(steps[1:6], [str(hist[b]) for b in ('1', '2-4', '5-9', '10-19', '>=20')])
+
+    def test_bag_holds_the_resolved_scenario(self):
+        run = read_run(self.bag)
+        self.assertIsNotNone(run.scenario_info)
+        self.assertEqual(run.scenario_info.topic, '/vehicle_track/scenario')
+        # The --set override is in it; the model paths are absolute and their checksums right.
+        self.assertEqual(run.scenario['duration_s'], float(DURATION))
+        self.assertEqual(run.scenario['irregularity']['type'], 'periodic')
+        self.assertEqual([f['key'] for f in run.scenario_info.files],
+                         ['vehicle', 'track', 'wheel_profile', 'rail_profile'])
+        for f in run.scenario_info.files:
+            self.assertTrue(os.path.isabs(f['path']), f)
+            self.assertEqual(run.scenario[f['key']], f['path'])
+            with open(f['path'], 'rb') as data:
+                self.assertEqual(hashlib.sha256(data.read()).hexdigest(), f['sha256'])
+        self.assertTrue(run.scenario_info.package_version)
+
+    def test_report_and_compare_without_the_summary(self):
+        # The bag alone, no run.json beside it: the scenario comes from the bag.
+        bare_dir = os.path.join(self.tmp, 'bare')
+        os.makedirs(bare_dir, exist_ok=True)
+        bare = os.path.join(bare_dir, 'bare.bag')
+        shutil.copy(self.bag, bare)
+        out = os.path.join(bare_dir, 'report')
+        proc = run_script('report', bare, '--output', out)
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        with open(os.path.join(out, 'report.md')) as f:
+            text = f.read()
+        header = dict((k, v) for k, v in table_rows(text, 'Item'))
+        self.assertIn('periodic', header['Irregularity'])
+        self.assertIn('lateral A = 10 mm', header['Irregularity'])
+        self.assertIn('CRH2', header['Vehicle'])
+        self.assertIn('criterion paper', header['Solver'])
+        self.assertIn('from the solver topic', header['Wall time'])
+        self.assertEqual(header['Scenario file'], '`the bag (/vehicle_track/scenario)`')
+        self.assertNotIn('Summary file', header)
+        self.assertIn('vehicle_track_dynamics', header['Build'])
+        # lead_in_m of the scenario, as simulate's statistics take it.
+        self.assertIn('s >= 5.0 m', header['Evaluated from'])
+        self.assertEqual(len(table_rows(text, 'Key')), 4)
+        run = read_run(bare)
+        analysis = analyse(run, scenario=run.scenario)
+        rows = table_rows(text, 'Index')
+        self.assertEqual(len(rows), len(analysis.results))
+        for row, r in zip(rows, analysis.results):
+            self.assertEqual(row[:5], [r.name, r.location, r.text, r.unit, r.limit_text])
+        proc = run_script('compare', bare, self.bag, '--output', os.path.join(bare_dir, 'cmp'))
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        csv_out = os.path.join(bare_dir, 'bare.csv')
+        proc = run_script('bag_to_csv', bare, '--output', csv_out)
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        with open(csv_out) as f:
+            self.assertEqual(len(list(csv.DictReader(f))), int(float(DURATION) * 1000))
 
     def test_bag_to_csv_matches_simulate_csv(self):
         out = os.path.join(self.tmp, 'bag.csv')

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Checks of the running simulator node: topics and types, /clock, stamps, wheel loads,
-real-time tracking, and the pause, resume and reset services.
+real-time tracking, the pause, resume and reset services, and the latched scenario.
 
 With --tracking-only only the real-time tracking runs (realtime.test, factor 1)."""
+import hashlib
 import sys
 import threading
 import time
@@ -11,9 +12,11 @@ import unittest
 import rosgraph
 import rospy
 import rostest
+import yaml
 from rosgraph_msgs.msg import Clock
 from std_srvs.srv import Trigger
-from vehicle_track_dynamics.msg import SolverStatus, WheelRailContacts, WheelsetStates
+from vehicle_track_dynamics.msg import (ScenarioDescription, SolverStatus, WheelRailContacts,
+                                        WheelsetStates)
 
 NS = "/vehicle_track"
 STATIC_WHEEL_LOAD_N = 50168.0  # CRH2 static wheel load (simulate: static_wheel_load_N)
@@ -69,6 +72,7 @@ class LiveNodeTest(unittest.TestCase):
             NS + "/contacts": "vehicle_track_dynamics/WheelRailContacts",
             NS + "/vehicle": "vehicle_track_dynamics/VehicleState",
             NS + "/solver": "vehicle_track_dynamics/SolverStatus",
+            NS + "/scenario": "vehicle_track_dynamics/ScenarioDescription",
             NS + "/markers": "visualization_msgs/MarkerArray",
             "/clock": "rosgraph_msgs/Clock",
             "/tf": "tf2_msgs/TFMessage",
@@ -166,6 +170,22 @@ class LiveNodeTest(unittest.TestCase):
         self.assertGreater(dt, 1e-5)
         self.assertLess(dt, 3.06e-5)
         self.assertAlmostEqual(1e-3 / dt, round(1e-3 / dt), delta=1e-6)
+
+    def test_8_scenario_is_latched_and_resolved(self):
+        # Subscribed long after the node started (and after test_6's reset): latched.
+        message = rospy.wait_for_message(NS + "/scenario", ScenarioDescription, timeout=10.0)
+        scenario = yaml.safe_load(message.yaml)
+        # live.test's private parameters are in it as overrides.
+        self.assertEqual(scenario["duration_s"], 1000)
+        self.assertEqual(scenario["dt_s"], "auto")
+        self.assertEqual(message.file_keys,
+                         ["vehicle", "track", "wheel_profile", "rail_profile"])
+        self.assertEqual(scenario["vehicle"], message.file_names[0])
+        for name, digest in zip(message.file_names, message.file_sha256):
+            with open(name, "rb") as f:
+                self.assertEqual(hashlib.sha256(f.read()).hexdigest(), digest, name)
+        self.assertTrue(message.package_version)
+        self.assertTrue(message.git_commit)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The simulator as a process: bad input exits non-zero naming the key, and SIGINT during
-recording leaves a bag that `rosbag info` reads, holding every sample due."""
+recording leaves a bag that `rosbag info` reads, holding the scenario and every sample due."""
 import os
 import re
 import signal
@@ -87,6 +87,8 @@ class NodeProcessTest(unittest.TestCase):
         description = yaml.safe_load(info.stdout)
         expected = simulated_s * BAG_RATE_HZ
         topics = {t["topic"]: t["messages"] for t in description["topics"]}
+        # The scenario once, at the start; then the four sample topics.
+        self.assertEqual(topics.pop("/recorder/scenario", None), 1, description["topics"])
         self.assertEqual(len(topics), 4, topics)
         for topic, count in topics.items():
             self.assertLessEqual(abs(count - expected), 1.0,

@@ -6,6 +6,7 @@
 #include <rosbag/bag.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "vehicle_track_dynamics/core/coupling/output_sink.hpp"
@@ -19,6 +20,7 @@ constexpr const char* kWheelsets = "wheelsets";
 constexpr const char* kContacts = "contacts";
 constexpr const char* kVehicle = "vehicle";
 constexpr const char* kSolver = "solver";
+constexpr const char* kScenario = "scenario";
 constexpr const char* kDefaultNamespace = "/vehicle_track";
 }  // namespace topics
 
@@ -28,9 +30,13 @@ class BagRecorder final : public OutputSink {
     std::string path;
     bool lz4 = false;  ///< LZ4 chunk compression
     std::string topic_namespace = topics::kDefaultNamespace;
+    /// Written first, on <namespace>/scenario, marked latched so that `rosbag play` latches it
+    /// too; none: the bag holds the four sample topics only.
+    std::optional<vehicle_track_dynamics::ScenarioDescription> scenario;
   };
 
-  /// Opens the bag for writing; throws vtd::Error naming the path if it cannot.
+  /// Opens the bag for writing and writes the scenario message; throws vtd::Error naming the
+  /// path if it cannot.
   explicit BagRecorder(const Options& options);
   ~BagRecorder() override;
   BagRecorder(const BagRecorder&) = delete;
@@ -61,8 +67,9 @@ class BagRecorder final : public OutputSink {
   vehicle_track_dynamics::SolverStatus solver_;
 };
 
-/// A BagRecorder at `path` as an output sink (LZ4 chunks if `lz4`), for the front ends that hold
-/// sinks only.
-std::unique_ptr<OutputSink> openBagSink(const std::string& path, bool lz4);
+/// A BagRecorder at `path` as an output sink (LZ4 chunks if `lz4`) that begins with `scenario`,
+/// for the front ends that hold sinks only.
+std::unique_ptr<OutputSink> openBagSink(const std::string& path, bool lz4,
+                                        const ScenarioDescription& scenario);
 
 }  // namespace vtd

@@ -5,10 +5,12 @@
 
 #include <ros/time.h>
 
+#include "vehicle_track_dynamics/ScenarioDescription.h"
 #include "vehicle_track_dynamics/SolverStatus.h"
 #include "vehicle_track_dynamics/VehicleState.h"
 #include "vehicle_track_dynamics/WheelRailContacts.h"
 #include "vehicle_track_dynamics/WheelsetStates.h"
+#include "vehicle_track_dynamics/core/coupling/scenario_description.hpp"
 #include "vehicle_track_dynamics/core/coupling/simulation.hpp"
 
 namespace vtd {
@@ -29,6 +31,8 @@ void toMessage(const Simulation& simulation, const SimulationState& state,
 /// `real_time_factor` and `steps_per_second` are measured by the caller over its interval.
 void toMessage(const Simulation& simulation, const SimulationState& state, double real_time_factor,
                double steps_per_second, vehicle_track_dynamics::SolverStatus& message);
+/// The resolved scenario, its model files' checksums and the build (allocates; once per run).
+vehicle_track_dynamics::ScenarioDescription toMessage(const ScenarioDescription& description);
 
 }  // namespace ros_conversions
 }  // namespace vtd

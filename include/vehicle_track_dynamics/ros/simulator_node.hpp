@@ -105,6 +105,8 @@ class SimulatorNode {
   std::unique_ptr<RealtimePublisher<vehicle_track_dynamics::VehicleState>> vehicle_;
   std::unique_ptr<RealtimePublisher<vehicle_track_dynamics::SolverStatus>> solver_;
   std::unique_ptr<RecordingQueue> recording_;
+  /// Latched: the scenario is loaded once, and a reset restarts the same one.
+  ros::Publisher scenario_publisher_;
 
   ros::ServiceServer pause_server_, resume_server_, reset_server_;
   ros::WallTimer monitor_timer_;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "vehicle_track_dynamics/ScenarioDescription.h"
 #include "vehicle_track_dynamics/VehicleState.h"
 #include "vehicle_track_dynamics/WheelRailContacts.h"
 #include "vehicle_track_dynamics/WheelsetStates.h"
@@ -43,8 +44,8 @@ struct VisualizerOptions {
   double car_body_height_m = 1.62;  ///< r0 + h_tw + h_bt + h_cb
   double rail_margin_m = 15.0;      ///< rails drawn this far beyond the end wheelsets
   double rail_sample_m = 0.5;       ///< spacing of the rails' line points
-  /// Scenario file whose irregularity is drawn into the rails (optional; empty: elastic
-  /// rail displacement only).
+  /// Scenario file whose irregularity is drawn into the rails until a message on the latched
+  /// `scenario` topic gives one (optional; neither: elastic rail displacement only).
   std::string scenario;
   std::vector<std::string> overrides;
 };
@@ -80,13 +81,17 @@ class Visualizer {
   void onVehicle(const vehicle_track_dynamics::VehicleState::ConstPtr& message);
   void onContacts(const vehicle_track_dynamics::WheelRailContacts::ConstPtr& message);
   void publishStatic(const ros::Time& stamp);
+  /// The latched scenario of the simulator or of a bag in playback: its irregularity replaces
+  /// the one of ~scenario (kept when this one cannot be loaded here).
+  void onScenario(const vehicle_track_dynamics::ScenarioDescription::ConstPtr& message);
 
   VisualizerOptions options_;
   std::optional<TrackIrregularity> irregularity_;
   tf2_ros::TransformBroadcaster broadcaster_;
   tf2_ros::StaticTransformBroadcaster static_broadcaster_;
   ros::Publisher markers_;
-  ros::Subscriber wheelsets_sub_, vehicle_sub_, contacts_sub_;
+  ros::Subscriber wheelsets_sub_, vehicle_sub_, contacts_sub_, scenario_sub_;
+  std::string scenario_yaml_;  ///< of the last scenario message taken
   vehicle_track_dynamics::WheelsetStates::ConstPtr last_wheelsets_;
   ros::Time last_wheelset_tf_, last_vehicle_tf_, last_markers_;
   bool static_sent_ = false;

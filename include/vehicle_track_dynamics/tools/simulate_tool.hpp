@@ -8,14 +8,18 @@
 
 #include "vehicle_track_dynamics/core/common/exit_code.hpp"
 #include "vehicle_track_dynamics/core/coupling/output_sink.hpp"
+#include "vehicle_track_dynamics/core/coupling/scenario_description.hpp"
 
 namespace vtd::tools {
 
 /// The outputs simulate writes through sinks that a front end provides: the bag's needs the ROS
 /// layer, which this library does not link (simulate_main.cpp passes openBagSink).
 struct SimulateSinks {
-  /// Opens the bag at `path` (LZ4 chunks if `lz4`); empty: this build writes no bags.
-  std::function<std::unique_ptr<OutputSink>(const std::string& path, bool lz4)> open_bag;
+  /// Opens the bag at `path` (LZ4 chunks if `lz4`) and writes the run's description at its
+  /// start; empty: this build writes no bags.
+  std::function<std::unique_ptr<OutputSink>(const std::string& path, bool lz4,
+                                            const ScenarioDescription& scenario)>
+      open_bag;
 };
 
 /// simulate --scenario FILE [--set key=value]... [--bag FILE] [--lz4] [--csv FILE]

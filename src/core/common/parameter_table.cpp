@@ -3,7 +3,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace vtd {
 namespace {
@@ -27,7 +30,59 @@ void flatten(const YAML::Node& node, const std::string& prefix, FlatDocument& do
   }
 }
 
+/// Dotted keys as a tree: a scalar leaf or a map of children.
+struct KeyTree {
+  const FlatEntry* scalar = nullptr;
+  std::map<std::string, KeyTree> children;
+};
+
+void emitTree(const KeyTree& tree, YAML::Emitter& out) {
+  out << YAML::BeginMap;
+  for (const auto& [key, child] : tree.children) {
+    out << YAML::Key << key << YAML::Value;
+    if (child.scalar) {
+      out << child.scalar->text;
+    } else {
+      emitTree(child, out);
+    }
+  }
+  out << YAML::EndMap;
+}
+
 }  // namespace
+
+std::string emitFlatYaml(const FlatDocument& document) {
+  KeyTree root;
+  ErrorCollector errors;
+  for (const auto& [key, entry] : document.entries) {
+    KeyTree* node = &root;
+    std::size_t begin = 0;
+    for (;;) {
+      const std::size_t dot = key.find('.', begin);
+      node = &node->children[key.substr(begin, dot - begin)];
+      if (dot == std::string::npos) break;
+      begin = dot + 1;
+    }
+    node->scalar = &entry;
+  }
+  // A leaf with children (keys "a" and "a.b") has no YAML form.
+  std::vector<std::pair<std::string, const KeyTree*>> pending = {{"", &root}};
+  while (!pending.empty()) {
+    const auto [prefix, tree] = pending.back();
+    pending.pop_back();
+    for (const auto& [key, child] : tree->children) {
+      const std::string full = prefix.empty() ? key : prefix + "." + key;
+      if (child.scalar && !child.children.empty()) {
+        errors.add(locate(document, full) + ": has both a value and keys below it");
+      }
+      pending.emplace_back(full, &child);
+    }
+  }
+  errors.throwIfAny();
+  YAML::Emitter out;
+  emitTree(root, out);
+  return std::string(out.c_str()) + "\n";
+}
 
 std::string locate(const FlatDocument& document, const std::string& key) {
   const auto found = document.entries.find(key);

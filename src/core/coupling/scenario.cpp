@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -209,9 +210,33 @@ double Scenario::requiredTrackLengthM() const { return speed_mps * duration_s + 
 
 std::string scenarioParametersMarkdown() { return scenarioTable().markdown(); }
 
-LoadedScenario loadScenarioAndModels(const std::string& path,
-                                     const std::vector<std::string>& overrides) {
-  const FlatDocument document = applyOverrides(loadFlatYaml(path), overrides);
+namespace {
+
+/// The directory relative model paths are taken from, made absolute so that the resolved YAML
+/// names files that load from any working directory.
+std::string absoluteDirectory(const std::string& directory) {
+  // "" is the root: the directory of "/scenario.yaml".
+  if (directory.empty() || directory.front() == '/') return directory;
+  return std::filesystem::current_path().string() + "/" + directory;
+}
+
+/// The document with its model paths replaced by the resolved ones, as YAML.
+std::string resolvedYaml(FlatDocument document, const Scenario& s) {
+  const std::pair<const char*, const std::string*> files[] = {
+      {"vehicle", &s.vehicle_file},
+      {"track", &s.track_file},
+      {"wheel_profile", &s.wheel_profile_file},
+      {"rail_profile", &s.rail_profile_file},
+      {"irregularity.file", &s.irregularity.file}};
+  for (const auto& [key, resolved] : files) {
+    const auto found = document.entries.find(key);
+    if (found != document.entries.end()) found->second.text = *resolved;
+  }
+  return emitFlatYaml(document);
+}
+
+LoadedScenario loadDocument(const FlatDocument& document, const std::string& source,
+                            const std::string& base_directory) {
   // dt_s: auto is resolved in stage 3, from the models; the table reads numbers only.
   const auto dt_entry = document.entries.find("dt_s");
   const bool automatic_step = dt_entry != document.entries.end() && dt_entry->second.text == "auto";
@@ -223,11 +248,11 @@ LoadedScenario loadScenarioAndModels(const std::string& path,
   scenarioTable().validate(numbers, file, errors);
 
   Scenario s;
-  s.source = path;
+  s.source = source;
   for (const char* key : {"vehicle", "track", "wheel_profile", "rail_profile"}) {
     if (document.entries.count(key) == 0) errors.add(locate(document, key) + ": missing");
   }
-  const std::string base = directoryOf(path);
+  const std::string base = absoluteDirectory(base_directory);
   s.vehicle_file = resolve(base, file.vehicle);
   s.track_file = resolve(base, file.track);
   s.wheel_profile_file = resolve(base, file.wheel_profile);
@@ -359,11 +384,24 @@ LoadedScenario loadScenarioAndModels(const std::string& path,
     errors.add(out.str());
   }
   errors.throwIfAny();
+  s.resolved_yaml = resolvedYaml(document, s);
   return {std::move(s), std::move(models)};
+}
+
+}  // namespace
+
+LoadedScenario loadScenarioAndModels(const std::string& path,
+                                     const std::vector<std::string>& overrides) {
+  return loadDocument(applyOverrides(loadFlatYaml(path), overrides), path, directoryOf(path));
 }
 
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   return loadScenarioAndModels(path, overrides).scenario;
+}
+
+Scenario loadScenarioText(const std::string& yaml_text, const std::string& source,
+                          const std::string& base_directory) {
+  return loadDocument(parseFlatYaml(yaml_text, source), source, base_directory).scenario;
 }
 
 TrackIrregularity buildIrregularity(const Scenario& scenario) {

@@ -2,7 +2,9 @@
 
 rosbag builds the message classes from the definitions stored in the bag, so the
 generated Python message module is not needed. Topics are found by message type, not by
-name, so bags recorded by the node under another namespace read the same way.
+name, so bags recorded by the node under another namespace read the same way. The bag's
+ScenarioDescription message (the resolved scenario, the model files' SHA-256, the build) is
+read too when it has one, so that a bag needs no file beside it.
 """
 import os
 
@@ -19,12 +21,14 @@ TYPE_WHEELSETS = 'vehicle_track_dynamics/WheelsetStates'
 TYPE_CONTACTS = 'vehicle_track_dynamics/WheelRailContacts'
 TYPE_VEHICLE = 'vehicle_track_dynamics/VehicleState'
 TYPE_SOLVER = 'vehicle_track_dynamics/SolverStatus'
+TYPE_SCENARIO = 'vehicle_track_dynamics/ScenarioDescription'
 PACKAGE_TYPES = (TYPE_WHEELSETS, TYPE_CONTACTS, TYPE_VEHICLE, TYPE_SOLVER)
 DEFAULT_TOPICS = {
     TYPE_WHEELSETS: '/vehicle_track/wheelsets',
     TYPE_CONTACTS: '/vehicle_track/contacts',
     TYPE_VEHICLE: '/vehicle_track/vehicle',
     TYPE_SOLVER: '/vehicle_track/solver',
+    TYPE_SCENARIO: '/vehicle_track/scenario',
 }
 
 WHEELSET_FIELDS = ('x_m', 'lateral_m', 'vertical_m', 'roll_rad', 'spin_pitch_rad', 'yaw_rad',
@@ -60,16 +64,47 @@ class Channels(object):
         return len(self.t)
 
 
+class ScenarioInfo(object):
+    """The bag's scenario message: `yaml` (text), `scenario` (it parsed, a dict), `files`
+    (list of dicts with key, path, sha256), `package_version`, `git_commit`, `topic`."""
+
+    def __init__(self, topic, msg):
+        self.topic = topic
+        self.yaml = msg.yaml
+        self.files = [dict(key=k, path=p, sha256=h) for k, p, h in
+                      zip(msg.file_keys, msg.file_names, msg.file_sha256)]
+        self.package_version = msg.package_version
+        self.git_commit = msg.git_commit
+        try:
+            import yaml
+        except ImportError:
+            raise AnalysisError('reading the scenario of a bag needs python3-yaml')
+        try:
+            self.scenario = yaml.safe_load(msg.yaml)
+        except yaml.YAMLError as e:
+            raise AnalysisError('the scenario message on %s is not YAML (%s)'
+                                % (topic, str(e).splitlines()[0]))
+        if not isinstance(self.scenario, dict):
+            raise AnalysisError('the scenario message on %s is not a mapping' % topic)
+
+
 class RunData(object):
     """Channels of one run. Any of `wheelsets`, `contacts`, `vehicle`, `solver` may be
-    None when the bag lacks that topic (the bag holds at least one of them)."""
+    None when the bag lacks that topic (the bag holds at least one of them); `scenario_info`
+    is None for a bag without a scenario message."""
 
-    def __init__(self, path, wheelsets, contacts, vehicle, solver):
+    def __init__(self, path, wheelsets, contacts, vehicle, solver, scenario_info=None):
         self.path = path
         self.wheelsets = wheelsets
         self.contacts = contacts
         self.vehicle = vehicle
         self.solver = solver
+        self.scenario_info = scenario_info
+
+    @property
+    def scenario(self):
+        """The resolved scenario of the run as a dict, or None."""
+        return self.scenario_info.scenario if self.scenario_info is not None else None
 
     @property
     def name(self):
@@ -123,7 +158,7 @@ def _choose_topics(bag):
     for topic, entry in info.topics.items():
         by_type.setdefault(entry.msg_type, []).append(topic)
     chosen = {}
-    for msg_type in PACKAGE_TYPES:
+    for msg_type in PACKAGE_TYPES + (TYPE_SCENARIO,):
         topics = sorted(by_type.get(msg_type, []))
         if not topics:
             continue
@@ -229,6 +264,13 @@ def read_run(path):
                             % (path, str(e).strip() or type(e).__name__))
     try:
         chosen, all_topics = _choose_topics(bag)
+        scenario_topic = chosen.pop(TYPE_SCENARIO, None)
+        scenario_info = None
+        if scenario_topic:
+            # The first: a node bag holds one, written when the recording opened.
+            for _, msg, _ in bag.read_messages(topics=[scenario_topic]):
+                scenario_info = ScenarioInfo(scenario_topic, msg)
+                break
         if not chosen:
             raise AnalysisError('%s: the bag holds none of the vehicle_track_dynamics topics '
                                 '(found: %s)' % (path, ', '.join(all_topics) or 'no topics'))
@@ -244,4 +286,4 @@ def read_run(path):
     if all(len(g) == 0 for g in groups.values()):
         raise AnalysisError('%s: the bag has the package topics but no messages' % path)
     return RunData(path, groups.get(TYPE_WHEELSETS), groups.get(TYPE_CONTACTS),
-                   groups.get(TYPE_VEHICLE), groups.get(TYPE_SOLVER))
+                   groups.get(TYPE_VEHICLE), groups.get(TYPE_SOLVER), scenario_info)

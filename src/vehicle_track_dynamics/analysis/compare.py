@@ -121,7 +121,7 @@ def compare(bags, labels=None, out_dir=None, options_factory=None, x_axis='dista
     series = [Series(r, l) for r, l in zip(runs, labels)]
     analyses = []
     for r, b in zip(runs, bags):
-        summary, scenario, _ = load_context(b)
+        summary, scenario, _ = load_context(b, run=r)
         analyses.append(analyse(r, options_factory() if options_factory else None, summary,
                                 scenario))
 

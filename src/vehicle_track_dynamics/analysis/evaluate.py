@@ -5,6 +5,7 @@ import numpy as np
 
 from . import indices as ix
 from .bag_reader import WHEEL_LABELS, WHEELSETS
+from .scenario import statistics_start_m
 
 
 class Options(object):
@@ -305,14 +306,15 @@ def _slug(text):
 
 def analyse(run, options=None, summary=None, scenario=None):
     """Analysis of a run. A summary JSON or scenario fills what the options leave open:
-    the statistics start (summary statistics_start_m, scenario lead_in_m) and the static
+    the statistics start (summary statistics_start_m, else the scenario's irregularity.start_m
+    + lead_in_m, as simulate takes it) and the static
     wheel load (summary static_wheel_load_N)."""
     options = options or Options()
     if options.start_m is None:
-        for source, key in ((summary, 'statistics_start_m'), (scenario, 'lead_in_m')):
-            if source and isinstance(source.get(key), (int, float)):
-                options.start_m = float(source[key])
-                break
+        if summary and isinstance(summary.get('statistics_start_m'), (int, float)):
+            options.start_m = float(summary['statistics_start_m'])
+        else:
+            options.start_m = statistics_start_m(scenario)
     if options.static_wheel_load_n is None and summary:
         if isinstance(summary.get('static_wheel_load_N'), (int, float)):
             options.static_wheel_load_n = float(summary['static_wheel_load_N'])

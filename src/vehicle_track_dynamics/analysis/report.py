@@ -17,7 +17,8 @@ def add_evaluation_options(parser):
     g = parser.add_argument_group('evaluation')
     g.add_argument('--start-m', type=float, default=None,
                    help='evaluate indices from this distance (m); default: the summary '
-                        'statistics_start_m, else the scenario lead_in_m, else 0')
+                        'statistics_start_m, else the scenario irregularity.start_m + '
+                        'lead_in_m, else 0')
     g.add_argument('--qp-limit', type=float, default=ix.QP_LIMIT,
                    help='limit of Q/P (default %(default)s)')
     g.add_argument('--window-m', type=float, default=ix.WINDOW_M,
@@ -39,9 +40,10 @@ def options_from_args(args):
                    segment_s=args.segment_s, sperling_limit=args.sperling_limit)
 
 
-def load_context(bag_path, scenario_path=None, summary_path=None):
+def load_context(bag_path, scenario_path=None, summary_path=None, run=None):
     """Summary and scenario of a bag: the given files, else `<bag stem>.json` next to the
-    bag and the scenario that summary names. Returns (summary, scenario, sources)."""
+    bag (optional), and the scenario message of the bag (`run`, from read_run), else the
+    scenario that summary names. Returns (summary, scenario, sources)."""
     sources = {}
     if summary_path is None:
         guess = os.path.splitext(bag_path)[0] + '.json'
@@ -50,6 +52,10 @@ def load_context(bag_path, scenario_path=None, summary_path=None):
     summary = load_summary(summary_path) if summary_path else None
     if summary_path:
         sources['summary'] = summary_path
+    if scenario_path is None and run is not None and run.scenario is not None:
+        # The resolved scenario the run was made from: exact, overrides included.
+        sources['scenario'] = 'the bag (%s)' % run.scenario_info.topic
+        return summary, run.scenario, sources
     if scenario_path is None and summary is not None:
         scenario_path = resolve_scenario_of_summary(summary, [os.path.dirname(bag_path)])
     scenario = None
@@ -74,7 +80,7 @@ def header_rows(analysis, summary=None, scenario=None, sources=None):
     elif summary and 'speed_kmh' in summary:
         rows.append(('Speed', '%s km/h' % summary['speed_kmh']))
     irr = describe_irregularity(scenario)
-    rows.append(('Irregularity', irr or 'not recorded in the bag (pass --scenario or --summary)'))
+    rows.append(('Irregularity', irr or 'not recorded in the bag (pass --scenario)'))
     veh = describe_vehicle(scenario)
     rows.append(('Vehicle', veh or 'not recorded in the bag (pass --scenario)'))
     if scenario and 'track' in scenario:
@@ -83,8 +89,9 @@ def header_rows(analysis, summary=None, scenario=None, sources=None):
     if s:
         solver = '%s coupling, %s integrator, dt = %g s, tolerance %g' % (
             s['method'], s['integrator'], s['dt_s'], s['tolerance'])
-        if summary and summary.get('criterion'):
-            solver += ', criterion %s' % summary['criterion']
+        criterion = (summary or {}).get('criterion') or _solver_key(scenario, 'criterion')
+        if criterion:
+            solver += ', criterion %s' % criterion
         rows.append(('Solver', solver))
     t = run.time_base()
     if len(t):
@@ -101,7 +108,26 @@ def header_rows(analysis, summary=None, scenario=None, sources=None):
                  if analysis.start_m > 0 else 'the start of the run'))
     for k, v in sorted((sources or {}).items()):
         rows.append(('%s file' % k.capitalize(), '`%s`' % v))
+    info = run.scenario_info
+    if info is not None:
+        rows.append(('Build', 'vehicle_track_dynamics %s, commit %s'
+                     % (info.package_version or '?', info.git_commit or '?')))
     return rows
+
+
+def _solver_key(scenario, key):
+    solver = scenario.get('solver') if scenario else None
+    return solver.get(key) if isinstance(solver, dict) else None
+
+
+def model_file_table(run):
+    """The model files of the bag's scenario message with their SHA-256, or ''."""
+    info = run.scenario_info
+    if info is None or not info.files:
+        return ''
+    return '## Model files\n\n' + md.table(
+        ['Key', 'File', 'SHA-256'],
+        [(f['key'], '`%s`' % f['path'], '`%s`' % f['sha256']) for f in info.files], 'lll')
 
 
 def index_table(analysis):
@@ -119,6 +145,9 @@ def build_markdown(analysis, figures, summary=None, scenario=None, sources=None,
     parts = ['# Run report: %s\n' % run.name]
     parts.append(md.table(['Item', 'Value'], header_rows(analysis, summary, scenario, sources),
                           'll'))
+    files = model_file_table(run)
+    if files:
+        parts.append(files)
     failed = [r for r in analysis.results if r.passed is False]
     checked = [r for r in analysis.results if r.passed is not None]
     parts.append('## Indices\n')
@@ -197,7 +226,7 @@ def write_report(bag_path, out_dir, options=None, scenario_path=None, summary_pa
     (analysis, path of report.md)."""
     from . import plots
     run = read_run(bag_path)
-    summary, scenario, sources = load_context(bag_path, scenario_path, summary_path)
+    summary, scenario, sources = load_context(bag_path, scenario_path, summary_path, run)
     analysis = analyse(run, options, summary, scenario)
     try:
         os.makedirs(out_dir, exist_ok=True)
@@ -220,9 +249,10 @@ def main(argv):
     parser.add_argument('bag', help='bag written by simulate --bag or recorded from the node')
     parser.add_argument('--output', '-o', help='output folder (default: <bag stem>_report '
                         'next to the bag)')
-    parser.add_argument('--scenario', help='scenario YAML of the run (for the header)')
+    parser.add_argument('--scenario', help='scenario YAML of the run (default: the one the '
+                        'bag holds)')
     parser.add_argument('--summary', help='summary JSON of simulate (default: <bag stem>.json '
-                        'if it exists)')
+                        'if it exists; optional, it adds the exact solver statistics)')
     parser.add_argument('--wheel', default='1L', choices=WHEEL_LABELS,
                         help='wheel whose forces are plotted (default %(default)s)')
     add_evaluation_options(parser)

@@ -1,6 +1,5 @@
-"""Run description for report headers: from the scenario YAML and the summary JSON of
-`simulate`, when they are given (the bag itself holds neither the irregularity nor the
-vehicle file)."""
+"""Run description for report headers: from the scenario (the bag's scenario message, or a
+YAML file given) and the summary JSON of `simulate` when there is one."""
 import json
 import os
 
@@ -54,6 +53,21 @@ def resolve_scenario_of_summary(summary, base_dirs=()):
         if os.path.isfile(candidate):
             return candidate
     return None
+
+
+def statistics_start_m(scenario):
+    """Distance (m) from which simulate takes its statistics: irregularity.start_m +
+    lead_in_m of the scenario dict; None when neither is a number."""
+    if not scenario:
+        return None
+    irr = scenario.get('irregularity')
+    start = irr.get('start_m', 0.0) if isinstance(irr, dict) else 0.0
+    lead_in = scenario.get('lead_in_m', 0.0)
+    if not isinstance(start, (int, float)) or not isinstance(lead_in, (int, float)):
+        return None
+    if 'lead_in_m' not in scenario and not (isinstance(irr, dict) and 'start_m' in irr):
+        return None
+    return float(start) + float(lead_in)
 
 
 def _metres(value, unit_mm=False):

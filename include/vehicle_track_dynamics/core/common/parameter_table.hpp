@@ -38,6 +38,10 @@ FlatDocument loadFlatYaml(const std::string& path);
 /// Same as loadFlatYaml for YAML text already in memory; `source` names it in messages.
 FlatDocument parseFlatYaml(const std::string& yaml_text, const std::string& source);
 
+/// The document as nested YAML maps (dotted keys split again), scalars as their text; parsing
+/// it gives the same entries. Throws ConfigError when a key is both a scalar and a map.
+std::string emitFlatYaml(const FlatDocument& document);
+
 /// Closed or open interval used to validate a parameter, in SI units.
 struct Range {
   double min = -std::numeric_limits<double>::infinity();

@@ -78,6 +78,9 @@ struct Scenario {
   IrregularitySettings irregularity;
   SolverSettings solver;
   double output_rate_hz = 1000.0;  ///< samples per second of simulated time in CSV and bag
+  /// The scenario after overrides as YAML, the model files' paths made absolute: loading it
+  /// with no overrides, from any directory, gives this Scenario again (but for `source`).
+  std::string resolved_yaml;
 
   /// Distance run by the car body from which the summary's statistics are taken, m.
   double statisticsStartM() const { return irregularity.start_m + lead_in_m; }
@@ -93,6 +96,11 @@ struct Scenario {
 /// are reported in stages: the scenario's keys, then the model files it names, then the time
 /// step against the models' stability limit.
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// loadScenario() of YAML text in memory (the `scenario` topic's); `source` names it in messages
+/// and relative model paths are taken from `base_directory`.
+Scenario loadScenarioText(const std::string& yaml_text, const std::string& source,
+                          const std::string& base_directory = ".");
 
 /// Markdown table of the scenario keys, for docs/PARAMETERS.md.
 std::string scenarioParametersMarkdown();
