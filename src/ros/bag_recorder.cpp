@@ -20,7 +20,12 @@ BagRecorder::BagRecorder(const Options& options)
                                      : rosbag::compression::Uncompressed);
     if (options_.scenario) {
       // Before every sample (they start at t = 1 / rate > 0); rosbag cannot store time zero.
+      // A given connection header replaces rosbag's own, so it carries the type fields too.
+      using Message = vehicle_track_dynamics::ScenarioDescription;
       auto header = boost::make_shared<ros::M_string>();
+      (*header)["type"] = ros::message_traits::datatype<Message>();
+      (*header)["md5sum"] = ros::message_traits::md5sum<Message>();
+      (*header)["message_definition"] = ros::message_traits::definition<Message>();
       (*header)["latching"] = "1";
       (*header)["callerid"] = "/vehicle_track_dynamics";
       bag_.write(options_.topic_namespace + "/" + topics::kScenario, ros::TIME_MIN,

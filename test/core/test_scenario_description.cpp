@@ -155,8 +155,9 @@ TEST(ScenarioDescription, NamesEveryModelFileWithItsChecksumAndTheBuild) {
   std::ifstream package(std::string(VTD_SOURCE_DIR) + "/package.xml");
   std::stringstream xml;
   xml << package.rdbuf();
+  const std::string text = xml.str();
   std::smatch version;
-  ASSERT_TRUE(std::regex_search(xml.str(), version, std::regex("<version>([^<]+)</version>")));
+  ASSERT_TRUE(std::regex_search(text, version, std::regex("<version>([^<]+)</version>")));
   EXPECT_EQ(d.package_version, version[1].str());
   EXPECT_FALSE(d.git_commit.empty());
 }

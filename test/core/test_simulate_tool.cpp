@@ -158,7 +158,7 @@ TEST(SimulateTool, ShortScenarioWritesCsvSummaryAndBag) {
     EXPECT_EQ(counts.at(topic), 50) << topic;
   }
   rosbag::Bag reader(bag, rosbag::bagmode::Read);
-  rosbag::View samples(reader, rosbag::TopicQuery({"/vehicle_track/wheelsets"}));
+  rosbag::View samples(reader, rosbag::TopicQuery(std::string("/vehicle_track/wheelsets")));
   EXPECT_NEAR(samples.getEndTime().toSec(), 0.05, 1e-9);
   EXPECT_NEAR(samples.getBeginTime().toSec(), 0.001, 1e-9);
 
@@ -166,7 +166,9 @@ TEST(SimulateTool, ShortScenarioWritesCsvSummaryAndBag) {
   ASSERT_EQ(counts.count("/vehicle_track/scenario"), 1u);
   EXPECT_EQ(counts.at("/vehicle_track/scenario"), 1);
   rosbag::View all(reader);
-  const rosbag::MessageInstance& first = *all.begin();
+  const rosbag::View::iterator begin = all.begin();  // the instance lives in the iterator
+  ASSERT_NE(begin, all.end());
+  const rosbag::MessageInstance& first = *begin;
   ASSERT_EQ(first.getTopic(), "/vehicle_track/scenario");
   EXPECT_LT(first.getTime().toSec(), 0.001);
   EXPECT_EQ(first.getConnectionHeader()->at("latching"), "1");
