@@ -31,6 +31,7 @@
   <build_depend>libcli11-dev</build_depend>
   <!-- Optional: the benchmarks (not tests) are built when it is found. -->
   <build_depend>benchmark</build_depend>
+  <depend>libssl-dev</depend>
 
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

@@ -29,7 +29,8 @@ install(TARGETS vehicle_track_dynamics_node simulator visualizer
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # rostests: the live node (topics, rates, clock, stamps, loads, services), real-time tracking,
-# the node as a process (bad input, SIGINT during recording) and playback into the visualizer.
+# the node as a process (bad input, SIGINT during recording, a full disk), playback into the
+# visualizer, and the playback of a simulate bag whose scenario message gives the irregularity.
 # A few tens of seconds each.
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -55,6 +56,10 @@ if(CATKIN_ENABLE_TESTING)
   # Playback of a bag that the offline `simulate` records in the test's set-up.
   add_rostest(test/ros/playback.test
     ARGS simulate:=${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/simulate
+    DEPENDENCIES simulate visualizer)
+  add_rostest(test/ros/playback_scenario.test
+    ARGS simulate:=${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/simulate
+      visualizer:=${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/visualizer
     DEPENDENCIES simulate visualizer)
 endif()
 if(CATKIN_ENABLE_TESTING)

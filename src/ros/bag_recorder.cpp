@@ -2,6 +2,7 @@
 
 #include <rosbag/exceptions.h>
 
+#include <boost/make_shared.hpp>
 #include <cerrno>
 #include <cstring>
 
@@ -26,6 +27,19 @@ BagRecorder::BagRecorder(const Options& options)
     bag_->open(options_.path, rosbag::bagmode::Write);
     bag_->setCompression(options_.lz4 ? rosbag::compression::LZ4
                                       : rosbag::compression::Uncompressed);
+    if (options_.scenario) {
+      // Before every sample (they start at t = 1 / rate > 0); rosbag cannot store time zero.
+      // A given connection header replaces rosbag's own, so it carries the type fields too.
+      using Message = vehicle_track_dynamics::ScenarioDescription;
+      auto header = boost::make_shared<ros::M_string>();
+      (*header)["type"] = ros::message_traits::datatype<Message>();
+      (*header)["md5sum"] = ros::message_traits::md5sum<Message>();
+      (*header)["message_definition"] = ros::message_traits::definition<Message>();
+      (*header)["latching"] = "1";
+      (*header)["callerid"] = "/vehicle_track_dynamics";
+      bag_->write(options_.topic_namespace + "/" + topics::kScenario, ros::TIME_MIN,
+                  *options_.scenario, header);
+    }
   } catch (const rosbag::BagException& e) {
     throw Error("cannot open bag '" + options_.path + "' for writing: " + e.what());
   }
@@ -90,10 +104,12 @@ void BagRecorder::abandon() {
   static_cast<void>(bag_.release());
 }
 
-std::unique_ptr<OutputSink> openBagSink(const std::string& path, bool lz4) {
+std::unique_ptr<OutputSink> openBagSink(const std::string& path, bool lz4,
+                                        const ScenarioDescription& scenario) {
   BagRecorder::Options options;
   options.path = path;
   options.lz4 = lz4;
+  options.scenario = ros_conversions::toMessage(scenario);
   return std::make_unique<BagRecorder>(options);
 }
 

@@ -9,6 +9,7 @@
 #include "vehicle_track_dynamics/core/common/errors.hpp"
 #include "vehicle_track_dynamics/core/common/exit_code.hpp"
 #include "vehicle_track_dynamics/core/coupling/coupling_iteration.hpp"
+#include "vehicle_track_dynamics/core/coupling/scenario_description.hpp"
 #include "vehicle_track_dynamics/core/coupling/step_limit.hpp"
 
 #ifndef VTD_DEFAULT_SCENARIO
@@ -243,8 +244,14 @@ SimulatorNode::SimulatorNode(ros::NodeHandle node, const SimulatorOptions& optio
   standard_topics_ = std::make_unique<StandardTopics>(node_, *simulation_, state_, kTopicQueueSize);
   diagnostics_ = std::make_unique<NodeDiagnostics>(node_, scenario_.source);
 
+  const msg::ScenarioDescription description =
+      ros_conversions::toMessage(describeScenario(scenario_));
+  scenario_publisher_ = node_.advertise<msg::ScenarioDescription>(topics::kScenario, 1, true);
+  scenario_publisher_.publish(description);
+
   if (options_.record) {
     BagRecorder::Options bag;
+    bag.scenario = description;
     bag.path = options_.bag;
     bag.lz4 = options_.bag_lz4;
     // The bag's topics are the live ones, so that playback feeds the same subscribers.

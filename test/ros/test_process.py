@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The simulator as a process: bad input exits non-zero naming the key, SIGINT during
-recording leaves a bag that `rosbag info` reads, holding every sample due, and a full disk
-exits 4 with a bag that `rosbag reindex` recovers."""
+recording leaves a bag that `rosbag info` reads, holding the scenario and every sample due, and
+a full disk exits 4 with a bag that `rosbag reindex` recovers."""
 import os
 import re
 import resource
@@ -89,6 +89,8 @@ class NodeProcessTest(unittest.TestCase):
         description = yaml.safe_load(info.stdout)
         expected = simulated_s * BAG_RATE_HZ
         topics = {t["topic"]: t["messages"] for t in description["topics"]}
+        # The scenario once, at the start; then the four sample topics.
+        self.assertEqual(topics.pop("/recorder/scenario", None), 1, description["topics"])
         self.assertEqual(len(topics), 4, topics)
         for topic, count in topics.items():
             self.assertLessEqual(abs(count - expected), 1.0,

@@ -120,6 +120,8 @@ class SimulatorNode {
   std::unique_ptr<LiveParameters> live_;
   std::unique_ptr<StandardTopics> standard_topics_;
   std::unique_ptr<NodeDiagnostics> diagnostics_;
+  /// Latched: the scenario is loaded once, and a reset restarts the same one.
+  ros::Publisher scenario_publisher_;
 
   ros::ServiceServer pause_server_, resume_server_, reset_server_;
   ros::WallTimer monitor_timer_;
