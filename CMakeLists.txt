@@ -78,7 +78,7 @@ add_message_files(FILES
   ScenarioDescription.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 # The simulator node's live parameters (SimulatorConfig.h).
-generate_dynamic_reconfigure_options(cfg/Simulator.cfg)
+generate_dynamic_reconfigure_options(cfg/Simulator.cfg cfg/Visualizer.cfg)
 
 catkin_package(
   INCLUDE_DIRS include

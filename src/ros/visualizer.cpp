@@ -331,6 +331,27 @@ Visualizer::Visualizer(ros::NodeHandle node, const VisualizerOptions& options) :
   vehicle_sub_ = node.subscribe(topics::kVehicle, 20, &Visualizer::onVehicle, this);
   contacts_sub_ = node.subscribe(topics::kContacts, 20, &Visualizer::onContacts, this);
   scenario_sub_ = node.subscribe(topics::kScenario, 1, &Visualizer::onScenario, this);
+  // The live parameters start from the node's own values, set before the first callback.
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<msg::VisualizerConfig>>(
+      reconfigure_mutex_, ros::NodeHandle("~"));
+  msg::VisualizerConfig config;
+  reconfigure_->getConfigDefault(config);
+  config.motion_scale = options_.motion_scale;
+  config.cross_section_motion_scale = options_.cross_section.motion_scale;
+  reconfigure_->updateConfig(config);
+  reconfigure_->setCallback(
+      [this](msg::VisualizerConfig& changed, uint32_t level) { reconfigure(changed, level); });
+}
+
+void Visualizer::reconfigure(msg::VisualizerConfig& config, uint32_t) {
+  if (config.motion_scale != options_.motion_scale ||
+      config.cross_section_motion_scale != options_.cross_section.motion_scale) {
+    ROS_INFO("live parameters: motion_scale %g, cross_section_motion_scale %g", config.motion_scale,
+             config.cross_section_motion_scale);
+  }
+  options_.motion_scale = config.motion_scale;
+  options_.cross_section.motion_scale = config.cross_section_motion_scale;
+  if (cross_section_) cross_section_->setMotionScale(config.cross_section_motion_scale);
 }
 
 void Visualizer::onScenario(const msg::ScenarioDescription::ConstPtr& message) {

@@ -146,12 +146,18 @@ TEST(SimulateTool, AFullDiskEndsTheRunWithFourAndARecoverableBag) {
   const std::string rows = readFile(csv);
   EXPECT_EQ(rows.back(), '\n');
   EXPECT_LT(std::count(rows.begin(), rows.end(), '\n'), 3000);
-  // The bag is recovered by rosbag reindex, with every topic.
+  // The bag is recovered by rosbag reindex, with the scenario and every sample topic.
   const std::string reindex = "PATH=/usr/bin:/bin rosbag reindex -q '" + bag + "' > /dev/null";
   ASSERT_EQ(std::system(reindex.c_str()), 0);
   const auto counts = messagesPerTopic(bag);
-  EXPECT_EQ(counts.size(), 4u);
-  for (const auto& [topic, count] : counts) EXPECT_GT(count, 100) << topic;
+  EXPECT_EQ(counts.size(), 5u);
+  for (const auto& [topic, count] : counts) {
+    if (topic == "/vehicle_track/scenario") {
+      EXPECT_EQ(count, 1) << topic;  // written first
+    } else {
+      EXPECT_GT(count, 100) << topic;
+    }
+  }
 }
 
 TEST(SimulateTool, ShortScenarioWritesCsvSummaryAndBag) {

@@ -208,6 +208,21 @@ class LiveNodeTest(unittest.TestCase):
         self.assertTrue(message.package_version)
         self.assertTrue(message.git_commit)
 
+    def test_10_visualizer_motion_scale_is_live(self):
+        # The overview's label states the exaggeration it draws with.
+        from dynamic_reconfigure.client import Client
+        from visualization_msgs.msg import MarkerArray
+        markers = Recorder(NS + "/markers", MarkerArray)
+        client = Client(NS + "/visualizer", timeout=30)
+        self.assertEqual(client.get_configuration(timeout=10)["motion_scale"], 50.0)
+        client.update_configuration({"motion_scale": 120.0})
+
+        def labelled():
+            array = markers.latest()
+            return array is not None and any(
+                m.ns == "label" and "motion x120" in m.text for m in array.markers)
+        self.assertTrue(self.until(labelled), "the label did not change to motion x120")
+
     def until(self, condition, timeout=20.0):
         deadline = time.time() + timeout
         while time.time() < deadline:

@@ -73,6 +73,9 @@ class CrossSection {
       const TrackIrregularity* irregularity);
 
   const WheelRailGeometry& geometry() const { return geometry_; }
+  /// A live change of the exaggeration of the lateral shift and roll (the visualizer's
+  /// cross_section_motion_scale).
+  void setMotionScale(double motion_scale) { options_.motion_scale = motion_scale; }
 
   /// Marker ids in the namespace "cross_section" (side: 0 left, 1 right).
   static constexpr int kWheel = 0, kRail = 2, kAxle = 4, kContact = 5, kNormalForce = 7,

@@ -5,17 +5,20 @@
 // hunting and alignment-following show on a car 25 m long.
 #pragma once
 
+#include <dynamic_reconfigure/server.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "vehicle_track_dynamics/ScenarioDescription.h"
 #include "vehicle_track_dynamics/VehicleState.h"
+#include "vehicle_track_dynamics/VisualizerConfig.h"
 #include "vehicle_track_dynamics/WheelRailContacts.h"
 #include "vehicle_track_dynamics/WheelsetStates.h"
 #include "vehicle_track_dynamics/core/track/track_irregularity.hpp"
@@ -87,7 +90,13 @@ class Visualizer {
   /// the one of ~scenario (kept when this one cannot be loaded here).
   void onScenario(const vehicle_track_dynamics::ScenarioDescription::ConstPtr& message);
 
+  /// dynamic_reconfigure's callback: on the spinner thread, like the subscriptions.
+  void reconfigure(vehicle_track_dynamics::VisualizerConfig& config, uint32_t level);
+
   VisualizerOptions options_;
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<vehicle_track_dynamics::VisualizerConfig>>
+      reconfigure_;
   std::optional<TrackIrregularity> irregularity_;
   std::optional<CrossSection> cross_section_;
   tf2_ros::TransformBroadcaster broadcaster_;
