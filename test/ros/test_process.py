@@ -70,7 +70,7 @@ class NodeProcessTest(unittest.TestCase):
                  "_bag_rate_hz:=%g" % BAG_RATE_HZ],
                 stdout=out, stderr=subprocess.STDOUT)
             deadline = time.time() + 60.0
-            while not os.path.exists(bag + ".active") and time.time() < deadline:
+            while not os.path.exists(bag) and time.time() < deadline:
                 time.sleep(0.1)
             time.sleep(3.0)
             process.send_signal(signal.SIGINT)
@@ -126,6 +126,44 @@ class NodeProcessTest(unittest.TestCase):
         topics = {t["topic"]: t["messages"] for t in yaml.safe_load(info.stdout)["topics"]}
         for name in ("wheelsets", "contacts", "vehicle", "solver"):
             self.assertGreater(topics.get("/full/" + name, 0), 100, topics)
+
+    def test_kill_9_leaves_a_bag_that_reindex_recovers(self):
+        # SIGKILL closes nothing: the samples still queued (at most bag_queue_size) and the
+        # chunk being written are lost, everything before is recovered by rosbag reindex.
+        from rosgraph_msgs.msg import Clock
+        bag = os.path.join(self.tmp, "killed.bag")
+        queue = 16
+        clock = []
+        subscriber = rospy.Subscriber("/clock", Clock, lambda m: clock.append(m.clock.to_sec()))
+        process = subprocess.Popen(
+            [self.simulator, "__name:=killed", "__ns:=/killed", "_scenario:=" + self.scenario,
+             "_duration_s:=1000", "_real_time_factor:=0", "_record:=true", "_bag:=" + bag,
+             "_bag_rate_hz:=%g" % BAG_RATE_HZ, "_bag_queue_size:=%d" % queue],
+            stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+        deadline = time.time() + 60.0
+        while not (os.path.exists(bag) and clock) and time.time() < deadline:
+            time.sleep(0.1)
+        time.sleep(3.0)
+        simulated_s = clock[-1]  # the node is at least this far when it is killed
+        process.kill()
+        self.assertEqual(process.wait(timeout=30.0), -signal.SIGKILL)
+        subscriber.unregister()
+        subprocess.run(["rosbag", "reindex", "-q", bag], check=True)
+        info = subprocess.run(["rosbag", "info", "--yaml", bag], capture_output=True, text=True)
+        self.assertEqual(info.returncode, 0, info.stderr)
+        description = yaml.safe_load(info.stdout)
+        topics = {t["topic"]: t["messages"] for t in description["topics"]}
+        self.assertEqual(topics.get("/killed/scenario"), 1, topics)
+        samples = min(topics.get("/killed/" + name, 0)
+                      for name in ("wheelsets", "contacts", "vehicle", "solver"))
+        # rosbag's chunks are 768 KB: the samples of one, from the bag's own size per sample.
+        per_chunk = 768 * 1024 / (description["size"] / max(samples, 1))
+        expected = simulated_s * BAG_RATE_HZ
+        sys.stderr.write("kill -9 after %.3f s simulated: %d samples recovered of at least %.0f "
+                         "(queue %d, chunk %.0f)\n" % (simulated_s, samples, expected, queue,
+                                                         per_chunk))
+        self.assertGreater(samples, 0)
+        self.assertGreaterEqual(samples, expected - queue - per_chunk - 1)
 
 
 if __name__ == "__main__":
