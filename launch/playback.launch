@@ -5,6 +5,8 @@
      The bag's latched scenario message gives the irregularity drawn into the rails;
      scenario:=FILE is only for a bag without one (e.g. `rosbag record` of other topics). -->
 <launch>
+  <!-- The nodes advertise the loopback address unless ROS_IP is set (docs/ROS.md, "Security"). -->
+  <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <!-- The bag file (absolute path). -->
   <arg name="bag"/>
   <!-- Playback speed relative to the recorded simulation time. -->

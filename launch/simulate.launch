@@ -7,6 +7,8 @@
        roslaunch vehicle_track_dynamics simulate.launch record:=true bag:=/tmp/run.bag
          real_time_factor:=0 overrides:="{speed_kmh: 200, irregularity: {wavelength_m: 30}}" -->
 <launch>
+  <!-- The nodes advertise the loopback address unless ROS_IP is set (docs/ROS.md, "Security"). -->
+  <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <!-- Scenario file (YAML, docs/PARAMETERS.md). -->
   <arg name="scenario" default="$(find vehicle_track_dynamics)/config/scenarios/periodic_alignment.yaml"/>
   <!-- Simulated seconds per wall second: 1 real time, k > 1 faster, 0 as fast as possible. -->
