@@ -213,6 +213,9 @@ class LiveNodeTest(unittest.TestCase):
         from dynamic_reconfigure.client import Client
         from visualization_msgs.msg import MarkerArray
         markers = Recorder(NS + "/markers", MarkerArray)
+        # A fresh build's first run may still be building the contact table: wait for the
+        # visualizer's first markers before changing anything.
+        self.assertTrue(markers.wait(1, timeout=90.0), "no markers from the visualizer")
         client = Client(NS + "/visualizer", timeout=30)
         self.assertEqual(client.get_configuration(timeout=10)["motion_scale"], 50.0)
         client.update_configuration({"motion_scale": 120.0})
@@ -221,7 +224,10 @@ class LiveNodeTest(unittest.TestCase):
             array = markers.latest()
             return array is not None and any(
                 m.ns == "label" and "motion x120" in m.text for m in array.markers)
-        self.assertTrue(self.until(labelled), "the label did not change to motion x120")
+        self.assertTrue(self.until(labelled, timeout=60.0),
+                        "the label did not change to motion x120: %s" % [
+                            m.text for m in markers.latest().markers if m.ns == "label"]
+                        if markers.latest() else "no markers")
 
     def until(self, condition, timeout=20.0):
         deadline = time.time() + timeout
