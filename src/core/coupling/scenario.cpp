@@ -71,7 +71,7 @@ const ParameterTable<ScenarioFile>& scenarioTable() {
     t.addNumber("dt_s", &F::dt_s, "s", 1.0, Range::openClosed(0.0, 1e-3),
                 "time step, or auto: the largest step 1 / (n output.rate_hz) within 0.9 of "
                 "Zhai's stability limit at 1.25 times the static wheel loads");
-    t.addNumber("speed_ramp_mps2", &F::speed_ramp_mps2, "m/s^2", 1.0, Range::openClosed(0.0, 5.0),
+    t.addNumber("speed_ramp_mps2", &F::speed_ramp_mps2, "m/s^2", 1.0, Range::closed(0.001, 5.0),
                 "acceleration of a live speed change (the node's speed_mps); the model has no "
                 "longitudinal dynamics, so the speed is prescribed");
     t.addNumber("lead_in_m", &F::lead_in_m, "m", 1.0, Range::closed(0.0, 1e5),
