@@ -160,21 +160,21 @@ CrossSection::CrossSection(WheelRailGeometry geometry, const CrossSectionOptions
     sphere.scale.x = sphere.scale.y = sphere.scale.z = 0.05;
     markers_.markers.push_back(sphere);
   }
-  for (int side = 0; side < 2; ++side) {
-    Marker arrow = marker({}, kNormalForce + side, Marker::ARROW, 0.9f, 0.15f, 0.15f);
-    arrow.scale.x = 0.025;
-    arrow.scale.y = 0.06;
-    arrow.scale.z = 0.08;
-    arrow.points.resize(2);
-    markers_.markers.push_back(arrow);
-  }
-  for (int side = 0; side < 2; ++side) {
-    Marker arrow = marker({}, kCreepForce + side, Marker::ARROW, 0.2f, 0.8f, 0.3f);
-    arrow.scale.x = 0.025;
-    arrow.scale.y = 0.06;
-    arrow.scale.z = 0.08;
-    arrow.points.resize(2);
-    markers_.markers.push_back(arrow);
+  // The normal forces in red, then the creep forces in green, one arrow per side.
+  struct ArrowKind {
+    int id;
+    float r, g, b;
+  };
+  for (const ArrowKind& kind :
+       {ArrowKind{kNormalForce, 0.9f, 0.15f, 0.15f}, ArrowKind{kCreepForce, 0.2f, 0.8f, 0.3f}}) {
+    for (int side = 0; side < 2; ++side) {
+      Marker arrow = marker({}, kind.id + side, Marker::ARROW, kind.r, kind.g, kind.b);
+      arrow.scale.x = 0.025;
+      arrow.scale.y = 0.06;
+      arrow.scale.z = 0.08;
+      arrow.points.resize(2);
+      markers_.markers.push_back(arrow);
+    }
   }
   for (int side = 0; side < 2; ++side) {
     Marker text = marker({}, kLoads + side, Marker::TEXT_VIEW_FACING, 1.0f, 1.0f, 1.0f);
